@@ -60,7 +60,8 @@ inline void save_checkpoint(const std::filesystem::path& file, const PlanarFract
   w.section("fields", [&](io::BinaryOut& o) {
     o << s.time << s.w << s.p << s.phi << s.phi_prev << s.arrival << s.vertex_arrival << s.w_max << s.leaked
       << s.min_width << s.last_dw << s.closed << s.tip_velocity;
-    o << s.injected_volume << s.leaked_volume << s.last_dt << s.last_volume_change << s.steps << s.remeshings;
+    o << s.injected_volume << s.leaked_volume << s.last_dt << s.last_volume_change << s.last_leak_volume
+      << s.steps << s.remeshings;
   });
   w.section("footprint", [&](io::BinaryOut& o) {
     const Footprint& f = s.footprint;
@@ -86,8 +87,8 @@ inline void load_checkpoint(const std::filesystem::path& file, PlanarFracture& s
   r.section("fields", [&](io::BinaryIn& in) {
     in >> s.time >> s.w >> s.p >> s.phi >> s.phi_prev >> s.arrival >> s.vertex_arrival >> s.w_max >>
         s.leaked >> s.min_width >> s.last_dw >> s.closed >> s.tip_velocity;
-    in >> s.injected_volume >> s.leaked_volume >> s.last_dt >> s.last_volume_change >> s.steps >>
-        s.remeshings;
+    in >> s.injected_volume >> s.leaked_volume >> s.last_dt >> s.last_volume_change >> s.last_leak_volume >>
+        s.steps >> s.remeshings;
   });
   r.section("footprint", [&](io::BinaryIn& in) {
     Footprint& f = s.footprint;

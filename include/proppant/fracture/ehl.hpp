@@ -44,7 +44,8 @@ struct EhlControls {
   double tolerance = 1e-4;          ///< relative change of dw and dp between iterates
   int max_iterations = 140;         ///< Picard/Anderson iterations
   int anderson_depth = 4;           ///< 0: plain Picard
-  double linear_tolerance = 1e-10;  ///< GMRES relative residual
+  double linear_tolerance = 1e-10;  ///< GMRES relative residual aimed at
+  double linear_acceptable = 1e-7;  ///< a solve that stagnates below this is accepted (round-off floor)
   int gmres_restart = 60;
   int max_linear_iterations = 3000;
   int near_field_radius = 1;         ///< preconditioner: C entries with |dx|, |dz| <= radius
@@ -56,6 +57,7 @@ struct EhlControls {
     require_in_range("EhlControls", "max_iterations", max_iterations, 1, 1e6);
     require_in_range("EhlControls", "anderson_depth", anderson_depth, 0, 20);
     require_positive("EhlControls", "linear_tolerance", linear_tolerance);
+    require_in_range("EhlControls", "linear_acceptable", linear_acceptable, linear_tolerance, 1e-2);
     require_in_range("EhlControls", "gmres_restart", gmres_restart, 2, 1000);
     require_in_range("EhlControls", "max_linear_iterations", max_linear_iterations, 1, 1e7);
     require_in_range("EhlControls", "near_field_radius", near_field_radius, 0, 4);
@@ -77,6 +79,9 @@ struct EhlProblem {
   const VecX* leak = nullptr;                ///< leak-off volume of the step per mesh cell [m^3]
   const VecX* density = nullptr;             ///< slurry density per mesh cell (nullptr: no gravity) [kg/m^3]
   const VecX* width_change_guess = nullptr;  ///< starting dw per mesh cell (nullptr: zero) [m]
+  const VecX* contact_width = nullptr;       ///< per cell width a closing cell is held at (nullptr: none) [m]
+  const VecX* w_max = nullptr;               ///< per cell largest width so far (cells never that wide
+                                             ///< are held at it instead) [m]
 };
 
 /// What the EHL solve produced.
@@ -88,6 +93,8 @@ struct EhlResult {
   VecX w, p;                      ///< width and fluid pressure per mesh cell (p = 0 outside the crack)
   std::vector<Index> cells;       ///< channel then imposed cells (the local numbering of edge_flux)
   std::vector<double> edge_flux;  ///< flux per unit edge length on edges.a -> edges.b [m^2/s]
+  std::vector<Index> closed;      ///< channel cells held at their contact width (sorted)
+  int contact_rounds = 0;         ///< active-set rounds
 };
 
 namespace detail {
@@ -169,9 +176,10 @@ inline SparseMat near_field_system(const Mesh& mesh, const Elasticity& el, const
 
 }  // namespace detail
 
-/// Solve the EHL system of one step (see the file comment).
-inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrication& lub,
-                           const EhlProblem& pb, const EhlControls& ctl = {}) {
+namespace detail {
+/// Solve the EHL system of one step with the imposed set fixed (see the file comment).
+inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const Lubrication& lub,
+                                 const EhlProblem& pb, const EhlControls& ctl = {}) {
   EhlResult res;
   const Index nc = static_cast<Index>(pb.channel.size()), ni = static_cast<Index>(pb.imposed.size());
   const Index n = nc + ni;
@@ -225,6 +233,7 @@ inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrica
     for (Index k = nc; k < n; ++k) pl[k] += xv[k];
   };
   detail::NearFieldPreconditioner pre;
+  double last_residual = 0;
   std::vector<double> K;
   SparseMat A;
   VecX wl, pl, inflow, b(n);
@@ -253,7 +262,11 @@ inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrica
     // The rows sum to sum_c dw_c = sum b (A's columns sum to zero): remove the Krylov residual's
     // share of that constraint so that every iterate conserves volume to round-off.
     if (r.converged && nc > 0) gx.head(nc).array() += (b.sum() - gx.head(nc).sum()) / static_cast<double>(nc);
-    return r.converged;
+    last_residual = r.relative_residual;
+    const bool ok = r.converged || r.relative_residual <= ctl.linear_acceptable;
+    if (ok && !r.converged && nc > 0)  // the projection above was skipped
+      gx.head(nc).array() += (b.sum() - gx.head(nc).sum()) / static_cast<double>(nc);
+    return ok;
   };
   // Anderson-accelerated Picard.
   auto blocks_change = [&](const VecX& a, const VecX& b2) {
@@ -266,7 +279,10 @@ inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrica
   for (int it = 1; it <= ctl.max_iterations; ++it) {
     res.iterations = it;
     if (!G(x, gx)) {
-      res.failure = "GMRES did not reach " + proppant::detail::format_value(ctl.linear_tolerance);
+      res.failure = "GMRES reached " + proppant::detail::format_value(last_residual) + " (tolerance " +
+                    proppant::detail::format_value(ctl.linear_tolerance) + ") in Picard iteration " +
+                    std::to_string(it) + " on " + std::to_string(nc) + " channel and " + std::to_string(ni) +
+                    " imposed cells";
       return res;
     }
     last_g = gx;
@@ -326,6 +342,58 @@ inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrica
     res.p[c] = pfinal[k];
   }
   res.edge_flux = lub.edge_fluxes(mesh, edges, K, pfinal, rho);
+  return res;
+}
+
+}  // namespace detail
+
+/// Solve the EHL system of one step (see the file comment), with contact: a channel cell whose
+/// width would fall below its contact width (asperities, or the proppant pack's width) while
+/// closing is held at that width, its pressure becoming an unknown, and the step is solved again
+/// until no new cell closes (PyFrac's active-set loop in solve_width_pressure; a cell that never
+/// reached the contact width is held at its largest width). Volume is conserved in every round.
+inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrication& lub,
+                           const EhlProblem& pb, const EhlControls& ctl = {}) {
+  if (!pb.contact_width) return detail::solve_ehl_fixed(mesh, el, lub, pb, ctl);
+  std::vector<Index> closed;
+  std::vector<char> is_closed(static_cast<std::size_t>(mesh.size()), 0);
+  EhlResult res;
+  int lin = 0, its = 0;
+  for (int round = 1; round <= 50; ++round) {
+    EhlProblem q = pb;
+    q.channel.clear();
+    for (Index c : pb.channel)
+      if (!is_closed[static_cast<std::size_t>(c)]) q.channel.push_back(c);
+    q.imposed = pb.imposed;
+    q.imposed_width.resize(static_cast<Index>(pb.imposed.size() + closed.size()));
+    q.imposed_width.head(static_cast<Index>(pb.imposed.size())) = pb.imposed_width;
+    for (std::size_t k = 0; k < closed.size(); ++k) {
+      const Index c = closed[k];
+      const double wc = (*pb.contact_width)[c];
+      q.imposed.push_back(c);
+      q.imposed_width[static_cast<Index>(pb.imposed.size() + k)] =
+          pb.w_max && (*pb.w_max)[c] < wc ? (*pb.w_max)[c] : wc;
+    }
+    res = detail::solve_ehl_fixed(mesh, el, lub, q, ctl);
+    lin += res.linear_iterations;
+    its += res.iterations;
+    res.linear_iterations = lin;
+    res.iterations = its;
+    res.contact_rounds = round;
+    if (!res.converged) return res;
+    bool added = false;
+    for (Index c : q.channel) {
+      const double wc = (*pb.contact_width)[c];
+      if (res.w[c] < wc && res.w[c] <= (*pb.w_old)[c]) {
+        is_closed[static_cast<std::size_t>(c)] = 1;
+        closed.push_back(c);
+        added = true;
+      }
+    }
+    if (!added) break;
+  }
+  std::sort(closed.begin(), closed.end());
+  res.closed = closed;
   return res;
 }
 

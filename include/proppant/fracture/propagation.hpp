@@ -60,13 +60,16 @@ inline bool trial_footprint(const FractureState& s, const StepControls& ctl, Tri
     out.reason = "the front was not found in the level-set band";
     return false;
   }
+  const Mesh& m = s.mesh;
   for (const FrontCell& f : tr.tips) {
-    if (s.mesh.near_boundary(f.cell)) {
-      out.status = StepStatus::remesh;
-      out.reason = "the front reached the edge of the mesh";
-      return false;
-    }
+    if (!m.near_boundary(f.cell)) continue;
+    out.status = StepStatus::remesh;
+    out.reason = "the front reached the edge of the mesh";
+    const Index i = m.column(f.cell), k = m.row(f.cell);
+    if (i <= 1 || i >= m.nx() - 2) out.touched_x = true;
+    if (k <= 1 || k >= m.nz() - 2) out.touched_z = true;
   }
+  if (out.status == StepStatus::remesh) return false;
   tr.fp = update_lists(s.mesh, s.footprint.channel, tr.tips, tr.phi);
   return true;
 }
@@ -124,9 +127,11 @@ inline void accept(const StepContext& ctx, const FractureState& s, double dt, co
   for (Index c = 0; c < m.size(); ++c) next.w_max[c] = std::max(next.w_max[c], next.w[c]);
   next.leaked += tr.leak;
   next.leaked_volume += tr.leak.sum();
+  next.last_leak_volume = tr.leak.sum();
   next.injected_volume += ctx.injection->volume(s.time, t1);
   next.last_dt = dt;
   next.last_dw = next.w - s.w;
+  next.closed = f.closed;
   const double vol = next.w.sum();
   next.last_volume_change = vol > 0 ? (vol - s.w.sum()) / vol : 0.0;
   ++next.steps;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Re-meshing by domain doubling (PyFrac 1.1.1, fracture.py: remesh; controller.py): when the front
+/// Re-meshing. (1) Domain doubling (PyFrac 1.1.1, fracture.py: remesh; controller.py): when the front
 /// reaches the outer rings, the state moves to a mesh with the same nx x nz and twice the extent
 /// about the same centre. For odd nx, nz every coarse centre is a fine centre, so:
 ///  * widths (and w_max, the proppant pack width) coarsen with the volume-exact weights
@@ -12,6 +12,8 @@
 ///    the coarse footprint re-traced from it, and the tip velocities follow from the sampled
 ///    current and previous level sets;
 ///  * arrival times are sampled at the coarse centres; leak-off totals are summed.
+/// (2) Extension along x (extend_length) for fractures whose height is contained: the mesh grows
+/// by half its cell count on each side at the same cell size.
 /// Units: SI.
 
 #include <algorithm>
@@ -101,6 +103,7 @@ inline FractureState remesh(const FractureState& s) {
   c.leaked_volume = s.leaked_volume;
   c.last_dt = s.last_dt;
   c.last_volume_change = s.last_volume_change;
+  c.last_leak_volume = s.last_leak_volume;
   c.steps = s.steps;
   c.remeshings = s.remeshings + 1;
   // Level sets and footprint.
@@ -150,6 +153,58 @@ inline FractureState remesh(const FractureState& s) {
     if (std::isnan(c.vertex_arrival[f.cell])) c.vertex_arrival[f.cell] = v > 0 ? s.time - f.l / v : s.time;
   }
   // Pressures are set by the caller from the coarse elasticity (p = C w + sigma).
+  return c;
+}
+
+/// The state on a mesh extended along x (mesh extension for height-contained growth, PyFrac's
+/// meshExtension): the same cells, (nx - 1)/2 more on each side, so nx -> 2 nx - 1. Every field is
+/// copied cell by cell; nothing is interpolated and the stored volume is unchanged exactly.
+inline FractureState extend_length(const FractureState& s) {
+  const Mesh& m = s.mesh;
+  const Index ext = (m.nx() - 1) / 2;
+  const Mesh big = Mesh::from_cells(m.nx() + 2 * ext, m.nz(), m.x_min() - static_cast<double>(ext) * m.hx(),
+                                    m.z_min(), m.hx(), m.hz());
+  FractureState c(big);
+  auto map = [&](Index cell) { return big.index(m.column(cell) + ext, m.row(cell)); };
+  for (Index k = 0; k < m.size(); ++k) {
+    const Index K = map(k);
+    c.w[K] = s.w[k];
+    c.p[K] = s.p[k];
+    c.phi[static_cast<std::size_t>(K)] = s.phi[static_cast<std::size_t>(k)];
+    c.phi_prev[static_cast<std::size_t>(K)] = s.phi_prev[static_cast<std::size_t>(k)];
+    c.arrival[K] = s.arrival[k];
+    c.vertex_arrival[K] = s.vertex_arrival[k];
+    c.w_max[K] = s.w_max[k];
+    c.leaked[K] = s.leaked[k];
+    c.min_width[K] = s.min_width[k];
+    c.last_dw[K] = s.last_dw[k];
+  }
+  Footprint& f = c.footprint;
+  f.status.assign(static_cast<std::size_t>(big.size()), 0);
+  for (Index k = 0; k < m.size(); ++k)
+    f.status[static_cast<std::size_t>(map(k))] = s.footprint.status[static_cast<std::size_t>(k)];
+  for (Index q : s.footprint.channel) f.channel.push_back(map(q));
+  for (Index q : s.footprint.ribbon) f.ribbon.push_back(map(q));
+  for (Index q : s.footprint.newly_channel) f.newly_channel.push_back(map(q));
+  for (FrontCell t : s.footprint.tip) {
+    t.cell = map(t.cell);
+    f.tip.push_back(t);
+  }
+  for (FrontCell t : s.footprint.traversed) {
+    t.cell = map(t.cell);
+    f.traversed.push_back(t);
+  }
+  std::sort(f.ribbon.begin(), f.ribbon.end());
+  for (Index q : s.closed) c.closed.push_back(map(q));
+  c.tip_velocity = s.tip_velocity;
+  c.time = s.time;
+  c.injected_volume = s.injected_volume;
+  c.leaked_volume = s.leaked_volume;
+  c.last_dt = s.last_dt;
+  c.last_volume_change = s.last_volume_change;
+  c.last_leak_volume = s.last_leak_volume;
+  c.steps = s.steps;
+  c.remeshings = s.remeshings + 1;
   return c;
 }
 

@@ -6,7 +6,8 @@
 /// edge, and calls an observer after every accepted step.
 ///
 /// Time step (PyFrac 1.1.1, controller.py: get_time_step): dt = prefactor min(h/max v,
-/// 0.2 min(d_i/v_i) (point source, d_i the source-to-front distance), 0.1 V/Q, dt_old 0.12/|dV/V|
+/// 0.2 min(d_i/v_i) (point source, d_i the source-to-front distance), 0.1 V/Q_net (PyFrac: Q; Q_net
+/// = Q minus the last step's leak-off rate, at least Q/20), dt_old 0.12/|dV/V|
 /// (0.05 if the volume shrank)), then dt <= 2 dt_old, dt <= 0.15 t, and shortened to land on the
 /// requested times and injection-stage changes. A failed attempt is retried with dt 0.8^i
 /// (i = 1..3), then dt 1.25^(i-3) (8 attempts in all).
@@ -29,7 +30,9 @@ namespace proppant::fracture {
 /// Controls of a run.
 struct SimulationControls {
   StepControls step{};
-  bool remeshing = true;  ///< double the domain when the front reaches the mesh edge
+  bool remeshing = true;       ///< double the domain when the front reaches the mesh edge
+  bool extend_length = false;  ///< when it reaches only the x edges, extend the mesh along x instead
+  Index max_cells = 400000;    ///< refuse to extend the mesh beyond this many cells
   int max_remeshings = 40;
   int max_steps = 200000;
   int max_attempts = 8;  ///< attempts per step (PyFrac max_reattemps)
@@ -39,6 +42,7 @@ struct SimulationControls {
   void validate() const {
     step.validate();
     require_in_range("SimulationControls", "max_remeshings", max_remeshings, 0, 1000);
+    require_in_range("SimulationControls", "max_cells", static_cast<double>(max_cells), 9, 1e8);
     require_in_range("SimulationControls", "max_steps", max_steps, 1, 1e9);
     require_in_range("SimulationControls", "max_attempts", max_attempts, 1, 100);
     if (!(max_time_step > 0)) throw_invalid("SimulationControls", "max_time_step", max_time_step, "(0, inf]");
@@ -109,8 +113,13 @@ class PlanarFracture {
     }
     const double ts_cell =
         vmax > 0 ? std::min(m.hx(), m.hz()) / vmax : std::numeric_limits<double>::infinity();
+    // PyFrac limits dt by 0.1 V/Q; with leak-off the stored volume grows only at Q minus the leak-off
+    // rate, so that net rate is used here (bounded below by Q/20): in leak-off dominated growth
+    // PyFrac's rule takes thousands of steps of 1e-4 t (a deviation from PyFrac, docs/fracture.md).
     const double Q = injection_.rate(s.time);
-    const double ts_inj = Q > 0 ? 0.1 * s.volume() / Q : std::numeric_limits<double>::infinity();
+    const double leak_rate = s.last_dt > 0 ? s.last_leak_volume / s.last_dt : 0.0;
+    const double Qnet = std::max(Q - leak_rate, 0.05 * Q);
+    const double ts_inj = Q > 0 ? 0.1 * s.volume() / Qnet : std::numeric_limits<double>::infinity();
     double ts_vol = std::numeric_limits<double>::infinity();
     if (s.last_dt > 0 && s.last_volume_change != 0.0)
       ts_vol = s.last_dt / std::abs(s.last_volume_change) * (s.last_volume_change < 0 ? 0.05 : 0.12);
@@ -154,7 +163,7 @@ class PlanarFracture {
           throw ConvergenceError("PlanarFracture: the front reached the edge of the mesh at t = " +
                                  proppant::detail::format_value(state_.time) + " s and re-meshing is " +
                                  (controls_.remeshing ? "exhausted" : "off"));
-        remesh_now();
+        remesh_now(o.touched_x && !o.touched_z && controls_.extend_length);
         --i;  // PyFrac re-attempts on the coarse mesh with a fresh time step
         continue;
       }
@@ -213,11 +222,16 @@ class PlanarFracture {
     if (density_.size() != m.size()) density_ = VecX::Constant(m.size(), fluid_.density);
   }
 
-  void remesh_now() {
-    state_ = remesh(state_);
+  void remesh_now(bool along_x) {
+    if (along_x && 2 * state_.mesh.size() > controls_.max_cells)
+      throw ConvergenceError("PlanarFracture: extending the mesh along x would exceed max_cells = " +
+                             std::to_string(controls_.max_cells) +
+                             " at t = " + proppant::detail::format_value(state_.time) + " s");
+    state_ = along_x ? extend_length(state_) : remesh(state_);
     ++stats_.remeshings;
     density_.resize(0);
     rebuild_mesh_dependents();
+    if (along_x) return;  // fields copied cell by cell
     // Pressures of the coarse state from its elasticity (the static relation p = C w + sigma).
     VecX Cw;
     elasticity_->apply(state_.w, Cw);

@@ -55,6 +55,7 @@ struct FractureState {
   double last_dt = 0;                ///< the last accepted time step [s]
   double last_volume_change = 0;     ///< relative volume change of that step (time-step control)
   VecX last_dw;                      ///< width change of that step per cell (the next EHL guess) [m]
+  double last_leak_volume = 0;       ///< fluid leaked during that step [m^3]
   int steps = 0;                     ///< accepted steps
   int remeshings = 0;                ///< domain doublings so far
 

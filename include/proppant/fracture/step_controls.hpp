@@ -27,6 +27,7 @@ struct StepControls {
   double front_tolerance = 1e-3;  ///< |sum F_k - sum F_k-1| / n_tip (PyFrac tolFractFront)
   int max_front_iterations = 25;
   double prefactor = 0.8;           ///< the time-step prefactor (PyFrac tmStp_prefactor)
+  double contact_width = 1e-6;      ///< width a closing cell is held at (asperities; PyFrac wc) [m]
   double stagnant_velocity = 1e-6;  ///< a tip is stagnant if its advance / diagonal is below this
   EhlControls ehl{};
 
@@ -35,6 +36,7 @@ struct StepControls {
     require_in_range("StepControls", "max_front_iterations", max_front_iterations, 1, 1000);
     require_in_range("StepControls", "prefactor", prefactor, 1e-3, 1.0, Bound::open, Bound::closed);
     require_non_negative("StepControls", "stagnant_velocity", stagnant_velocity);
+    require_non_negative("StepControls", "contact_width", contact_width);
     ehl.validate();
   }
 };
@@ -63,6 +65,8 @@ struct StepOutcome {
   StepStatus status = StepStatus::failed;
   std::string reason;
   int front_iterations = 0, ehl_iterations = 0, linear_iterations = 0;
+  bool touched_x = false;         ///< remesh: the front reached the mesh edge at x_min or x_max
+  bool touched_z = false;         ///< remesh: the front reached the mesh edge at z_min or z_max
   std::vector<Index> flux_cells;  ///< crack cells of the accepted flow solve (local numbering)
   std::vector<double> edge_flux;  ///< its edge fluxes (CrackEdges(mesh, flux_cells) order) [m^2/s]
 };

@@ -141,6 +141,7 @@ struct FlowResult {
   int iterations = 0, linear_iterations = 0;
   std::vector<Index> cells;
   std::vector<double> edge_flux;
+  std::vector<Index> closed;
 };
 
 inline FlowResult solve_flow(const StepContext& ctx, const FractureState& s, const StepControls& ctl,
@@ -180,6 +181,9 @@ inline FlowResult solve_flow(const StepContext& ctx, const FractureState& s, con
     guess = s.last_dw * (dt / s.last_dt);
     pb.width_change_guess = &guess;
   }
+  VecX contact = s.min_width.cwiseMax(ctl.contact_width);
+  pb.contact_width = &contact;
+  pb.w_max = &s.w_max;
   EhlResult r = solve_ehl(s.mesh, *ctx.elasticity, *ctx.lubrication, pb, ctl.ehl);
   out.ok = r.converged;
   out.why = r.failure;
@@ -190,6 +194,7 @@ inline FlowResult solve_flow(const StepContext& ctx, const FractureState& s, con
   out.p = std::move(r.p);
   out.cells = std::move(r.cells);
   out.edge_flux = std::move(r.edge_flux);
+  out.closed = std::move(r.closed);
   return out;
 }
 
