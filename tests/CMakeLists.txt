@@ -74,6 +74,10 @@ add_test(NAME package:add_subdirectory
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
 
+# Test names: a ';' splits a test in ctest's discovery (tests/check_test_names.cmake).
+add_test(NAME lint:test-names
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+
 # Formatting: every C++ file matches the root .clang-format (where clang-format is installed).
 find_program(PROPPANT_CLANG_FORMAT NAMES clang-format clang-format-14)
 if(PROPPANT_CLANG_FORMAT)

@@ -16,7 +16,7 @@ TEST_CASE("Slurry density (5.8) interpolates linearly between fluid and proppant
   CHECK_THAT(slurry_density(0.37, 1000, 2650), WithinRel(0.63 * 1000 + 0.37 * 2650, 1e-15));
 }
 
-TEST_CASE("Slurry mass flux (5.9) is the sum of phase fluxes; no slip gives rho_s u",
+TEST_CASE("Slurry mass flux (5.9) is the sum of phase fluxes, no slip gives rho_s u",
           "[correlations][slurry]") {
   const double c = 0.1, rf = 1000, rp = 2650, u = 0.3;
   CHECK_THAT(slurry_mass_flux(c, rf, u, rp, u), WithinRel(slurry_density(c, rf, rp) * u, 1e-15));

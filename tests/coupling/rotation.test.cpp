@@ -65,7 +65,7 @@ TEST_CASE(
   CHECK_THAT(unbounded(t6, t8), WithinRel(-1.0, 0.03));
 }
 
-TEST_CASE("The fictitious domain imposes omega x r only with rotation; without it the fluid sends no torque",
+TEST_CASE("The fictitious domain imposes omega x r only with rotation, without it the fluid sends no torque",
           "[coupling][fictitious-domain][rotation]") {
   const double with = spun_torque<coupling::FictitiousDomain<coupling::WithRotation>>(24, 4.0);
   const double without = spun_torque<coupling::FictitiousDomain<coupling::WithoutRotation>>(24, 4.0);

@@ -87,7 +87,7 @@ TEST_CASE("Covered fractions at every MAC location add up to the sphere volume",
   CHECK(partial > 100);
 }
 
-TEST_CASE("A sphere crossing periodic faces wraps; one touching a wall leaves the wall faces alone",
+TEST_CASE("A sphere crossing periodic faces wraps, one touching a wall leaves the wall faces alone",
           "[coupling][solid-fraction]") {
   const cfd::MacGrid grid({8, 8, 8}, Vec3(1, 1, 1));
   const auto field = grid.make_field();

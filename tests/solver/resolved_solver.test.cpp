@@ -83,7 +83,7 @@ TEST_CASE("The fluid gains the momentum the particle loses to it (periodic box)"
   CHECK(std::abs(p_in / (rho * V * vz) - 1.0) < 0.3);
 }
 
-TEST_CASE("Observers see the initial state and every step; scheduled ones fire on their clock", "[solver]") {
+TEST_CASE("Observers see the initial state and every step, scheduled ones fire on their clock", "[solver]") {
   using Solver = solver::TenCateSettlingSphere;
   Solver s = make_settling<Solver>();
   int all = 0, timed = 0, stepped = 0;

@@ -67,7 +67,7 @@ double measured_order(const char* label, Antiderivative F) {
 // 1 on smooth data and 1/2 on a discontinuity; limited second-order schemes ~2 on smooth data
 // (minmod lower: it clips the smooth extremum) and ~2/3 on a discontinuity (LeVeque, Finite Volume
 // Methods for Hyperbolic Problems, 2002, section 8.7). The ranges below bracket those values.
-TEST_CASE("An advected step and bump follow the exact translation; the limited scheme's order is measured",
+TEST_CASE("An advected step and bump follow the exact translation, the limited scheme's order is measured",
           "[fracture][proppant][transport][order]") {
   CHECK(l1_error<DonorCell>(400, step_antiderivative) < 0.02);  // the front is where it should be
   const double donor_smooth = measured_order<DonorCell>("donor cell, bump", bump_antiderivative);
