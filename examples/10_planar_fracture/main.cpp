@@ -6,8 +6,10 @@
 //              K_Ic 0.5, start at R = 0.1 m, re-meshing, explicit front and M tip as in the PyFrac
 //              run it is compared with) against Savitski & Detournay (2002)
 //   radial-k   the toughness vertex (mu = 0, K_Ic 1e6 Pa m^0.5, start at R = 0.15 m)
+//   pkn        height-contained growth against PKN; radial-mt: leak-off dominated radial growth
+//              against the M~ radius (verification_cases.hpp)
 //
-//   example_10_planar_fracture --case radial-m|radial-k [--n 41] [--end-time 1e5]
+//   example_10_planar_fracture --case radial-m|radial-k|pkn|radial-mt [--n 41] [--end-time 1e5]
 //       [--front explicit|implicit] [--tip m|k|u1] [--checkpoint FILE] [--restart FILE] --out DIR
 //
 // Writes front.csv (t,radius,w0,p_net after every step: mean front radius [m], width at the
@@ -28,6 +30,8 @@
 #include "proppant/io/csv.hpp"
 #include "proppant/io/plot.hpp"
 #include "run_guarded.hpp"
+#include "table_5_1.hpp"
+#include "verification_cases.hpp"
 
 using namespace proppant;
 using namespace proppant::fracture;
@@ -39,8 +43,40 @@ struct Options {
   std::string case_name = "radial-m", out = "out", front = "default", tip = "default", checkpoint, restart;
   int n = 41;
   double end_time = 1e5;
-  bool quiet = false;
+  bool quiet = false, all = false;
+  double rate_bpm = 25;
+  std::string settling = "liu", slip = "h";
 };
+
+int table_5_1(const Options& o) {
+  std::vector<examples10::TableCase> cases;
+  if (o.all) {
+    for (double r : {15.0, 25.0})
+      for (const char* st : {"stokes", "liu"})
+        for (const char* sl : {"none", "h"}) cases.push_back({r, st, sl});
+  } else {
+    cases.push_back({o.rate_bpm, o.settling, o.slip});
+  }
+  std::vector<std::pair<examples10::TableCase, examples10::TableResult>> rows;
+  double cpu = 0;
+  for (const auto& c : cases) {
+    const fs::path dir =
+        o.all ? fs::path(o.out) / (std::to_string(int(c.rate_bpm)) + "bpm_" + c.settling + "_" + c.slip)
+              : fs::path(o.out);
+    const examples10::TableResult r = examples10::run_table_dispatch(c, dir, o.quiet);
+    cpu += r.cpu;
+    rows.push_back({c, r});
+    std::cout << c.rate_bpm << " bbl/min, " << c.settling << ", slip " << c.slip << ": fracture half-length "
+              << r.fracture_length << " m, height " << r.height << " m, propped length " << r.propped_length
+              << " m, efficiency " << r.efficiency << ", " << r.steps << " steps, proppant balance "
+              << r.balance << ", " << r.cpu << " s CPU\n";
+    io::run_plot_script(fs::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", dir.string());
+  }
+  fs::create_directories(o.out);
+  examples10::write_summary(fs::path(o.out) / "summary.csv", rows);
+  std::cout << "table-5-1: cases=" << rows.size() << " cpu_seconds=" << cpu << "\n";
+  return 0;
+}
 
 TipAsymptote parse_tip(const std::string& t, TipAsymptote fallback) {
   if (t == "m") return TipAsymptote::viscosity;
@@ -135,8 +171,10 @@ int main(int argc, char** argv) {
     Options o;
     examples::Args args("example_10_planar_fracture",
                         "Planar 3D hydraulic fracture (chapter 5): verification cases.");
-    args.choice("--case", o.case_name, {"radial-m", "radial-k"}, "which case to run")
-        .integer("--n", o.n, "cells per side of the mesh (odd)", 11, 401)
+    args.choice("--case", o.case_name, {"radial-m", "radial-k", "pkn", "radial-mt", "table-5-1"},
+                "which case to run")
+        .integer("--n", o.n,
+                 "cells per side of the mesh (odd; pkn: cells across the mesh height, default 17)", 11, 401)
         .real("--end-time", o.end_time, "simulated time to stop at [s]", 1e-3, 1e9)
         .choice("--front", o.front, {"default", "explicit", "implicit"},
                 "front advance (default: explicit, as PyFrac's benchmark)")
@@ -145,8 +183,30 @@ int main(int argc, char** argv) {
         .text("--checkpoint", o.checkpoint, "write a checkpoint of the final state to this file")
         .text("--restart", o.restart, "resume from this checkpoint")
         .flag("--quiet", o.quiet, "no progress lines")
+        .real("--rate-bpm", o.rate_bpm, "table-5-1: slurry rate into the bi-wing fracture [bbl/min]", 1, 200)
+        .choice("--settling", o.settling, {"stokes", "liu"}, "table-5-1: settling law (Stokes or Liu (5.1))")
+        .choice("--slip", o.slip, {"none", "h"}, "table-5-1: horizontal slip (none or h(c, d/W) (5.2))")
+        .flag("--all", o.all, "table-5-1: run the eight cases (15, 25 bbl/min x settling x slip)")
         .text("--out", o.out, "output directory");
+    const bool n_given = [&] {
+      for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--n") return true;
+      return false;
+    }();
+    const bool end_given = [&] {
+      for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--end-time") return true;
+      return false;
+    }();
     args.parse(argc, argv);
+    if (o.case_name == "pkn" || o.case_name == "radial-mt") {
+      if (n_given && o.n % 2 == 0)
+        throw examples::UsageError("option --n: " + std::to_string(o.n) + " must be odd and >= 11");
+      examples10::GrowthOptions g{o.out,   n_given ? o.n : 0, end_given ? o.end_time : 0.0,
+                                  o.quiet, o.front,           o.tip};
+      return o.case_name == "pkn" ? examples10::run_pkn(g) : examples10::run_radial_mt(g);
+    }
+    if (o.case_name == "table-5-1") return table_5_1(o);
     return radial(o);
   });
 }

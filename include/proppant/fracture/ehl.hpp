@@ -26,7 +26,9 @@
 /// Units: SI.
 
 #include <Eigen/IterativeLinearSolvers>
+#include <cmath>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -246,7 +248,10 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
     if (!pre.ok())
       pre.factorise(detail::near_field_system(mesh, el, A, pb.dt, res.cells, nc, ctl.near_field_radius),
                     ctl.ilu_drop_tolerance, ctl.ilu_fill_factor);
-    if (!pre.ok()) return false;
+    if (!pre.ok()) {
+      last_residual = std::numeric_limits<double>::quiet_NaN();  // reported as "no preconditioner"
+      return false;
+    }
     const detail::EhlOperator op{&mesh, &el, &A, pb.dt, nc, ni, &res.cells, {}, {}, {}, {}};
     gx = xv;
     const GmresParams gp{ctl.linear_tolerance, ctl.gmres_restart, ctl.max_linear_iterations};
@@ -279,7 +284,12 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
   for (int it = 1; it <= ctl.max_iterations; ++it) {
     res.iterations = it;
     if (!G(x, gx)) {
-      res.failure = "GMRES reached " + proppant::detail::format_value(last_residual) + " (tolerance " +
+      res.failure =
+          std::isnan(last_residual)
+              ? "the incomplete LU of the near-field system failed (zero pivot) in Picard iteration " +
+                    std::to_string(it) + " on " + std::to_string(nc) + " channel and " + std::to_string(ni) +
+                    " imposed cells"
+              : "GMRES reached " + proppant::detail::format_value(last_residual) + " (tolerance " +
                     proppant::detail::format_value(ctl.linear_tolerance) + ") in Picard iteration " +
                     std::to_string(it) + " on " + std::to_string(nc) + " channel and " + std::to_string(ni) +
                     " imposed cells";

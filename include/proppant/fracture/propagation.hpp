@@ -36,6 +36,13 @@ inline bool invert_and_march(const StepContext& ctx, const FractureState& s, con
   for (Index c : s.footprint.channel) phi[static_cast<std::size_t>(c)] = -far_distance;
   for (Index r : s.footprint.ribbon) {
     const double s_old = ribbon_distance(s, r);
+    // A ribbon cell held at its contact width (closed) does not drive the front (PyFrac marks the
+    // tip cell of a closed ribbon cell closed too): its width says nothing of the tip.
+    if (w[r] <= std::max(ctl.contact_width, s.min_width[r]) * (1.0 + 1e-9)) {
+      phi[static_cast<std::size_t>(r)] = -s_old;
+      outward[static_cast<std::size_t>(r)] = inward[static_cast<std::size_t>(r)] = 0;
+      continue;
+    }
     const TipInversion inv = invert_tip_asymptote(ctl.asymptote, reg, w[r], s_old, dt, 6.0 * m.diagonal());
     if (!inv.ok || !std::isfinite(inv.distance)) {
       why = "tip inversion failed at ribbon cell " + std::to_string(r);
@@ -80,6 +87,18 @@ inline FlowResult trial_flow(const StepContext& ctx, const FractureState& s, con
   tr.leak = VecX::Zero(s.mesh.size());
   channel_leak_off(ctx, s, s.footprint.channel, dt, tr.leak);
   tip_loads(ctx, s, ctl, dt, w_for_K, tr);
+  for (std::size_t k = 0; k < tr.tips.size(); ++k) {
+    const Index c = tr.tips[k].cell;
+    if (std::isfinite(tr.tip_width[static_cast<Index>(k)]) && std::isfinite(tr.leak[c])) continue;
+    FlowResult bad;
+    bad.why = "tip cell " + std::to_string(c) + " (x = " + proppant::detail::format_value(s.mesh.x(c)) +
+              " m, z = " + proppant::detail::format_value(s.mesh.z(c)) + " m): asymptotic width " +
+              proppant::detail::format_value(tr.tip_width[static_cast<Index>(k)]) + ", leak-off " +
+              proppant::detail::format_value(tr.leak[c]) + " at velocity " +
+              proppant::detail::format_value(tr.velocity[k]) +
+              " m/s, l = " + proppant::detail::format_value(tr.tips[k].l) + " m";
+    return bad;
+  }
   std::vector<Index> imposed;
   for (const FrontCell& f : tr.tips) imposed.push_back(f.cell);
   VecX iw = tr.tip_width;
