@@ -15,6 +15,7 @@
 #include "proppant/fracture/mesh.hpp"
 #include "proppant/fracture/propagation.hpp"
 #include "proppant/fracture/properties.hpp"
+#include "proppant/fracture/proppant/pack.hpp"
 #include "proppant/fracture/proppant/pumping_schedule.hpp"
 #include "proppant/fracture/proppant/transport_models.hpp"
 #include "proppant/fracture/proppant_coupling.hpp"

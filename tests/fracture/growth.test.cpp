@@ -45,6 +45,7 @@ TEST_CASE("Radial M benchmark: the radius error converges with the mesh (21, 31,
     const Mesh mesh = Mesh::centred(n, n, 0.3, 0.3);
     PlanarFracture sim(solid, fluid, inj, ctl,
                        radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 0.1));
+    sim.advance_to(2.0);  // the output times of example 10 (the landing changes the steps)
     sim.advance_to(200.0);
     const double R = mean_front_radius(sim.state(), 0, 0);
     err.push_back(std::abs(R / reference::m_vertex_radius(solid.plane_strain_modulus(), 1e-3,

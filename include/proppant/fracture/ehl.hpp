@@ -255,14 +255,24 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
     const detail::EhlOperator op{&mesh, &el, &A, pb.dt, nc, ni, &res.cells, {}, {}, {}, {}};
     gx = xv;
     const GmresParams gp{ctl.linear_tolerance, ctl.gmres_restart, ctl.max_linear_iterations};
-    GmresResult r = gmres(op, b, gx, gp, pre);
-    res.linear_iterations += r.iterations;
+    // A diverging Krylov solve (non-finite residual) fails this attempt, like a stalled one: the
+    // simulator retries the step with a shorter dt.
+    auto solve = [&](GmresResult& r) {
+      try {
+        r = gmres(op, b, gx, gp, pre);
+      } catch (const ConvergenceError&) {
+        r = GmresResult{};
+        r.relative_residual = std::numeric_limits<double>::infinity();
+      }
+      res.linear_iterations += r.iterations;
+    };
+    GmresResult r;
+    solve(r);
     if (!r.converged) {  // a stale near-field factorisation: refresh once
       pre.factorise(detail::near_field_system(mesh, el, A, pb.dt, res.cells, nc, ctl.near_field_radius),
                     ctl.ilu_drop_tolerance, ctl.ilu_fill_factor);
       gx = xv;
-      r = gmres(op, b, gx, gp, pre);
-      res.linear_iterations += r.iterations;
+      solve(r);
     }
     // The rows sum to sum_c dw_c = sum b (A's columns sum to zero): remove the Krylov residual's
     // share of that constraint so that every iterate conserves volume to round-off.
