@@ -261,7 +261,7 @@ TEST_CASE("Linear spring-dashpot: restitution and contact time match the damped-
     const double R = 0.01, k = 1.0e6, v = 1.0;
     Simulation<LinearSpringDashpot>::Params sp;
     const double m = mat.density * 4.0 / 3.0 * pi * R * R * R;
-    const double beta = restitution_damping_ratio(e);
+    const double beta = restitution_beta(e);
     const double tc = pi / (std::sqrt(k / m) * std::sqrt(1 - beta * beta));
     sp.time_step = tc / 2000;
     sp.gravity = Vec3::Zero();

@@ -50,8 +50,9 @@ struct PairMaterial {
   double effective_shear_modulus = 0;   ///< G* [Pa]
   double restitution = 1;               ///< e [-]
   double friction = 0;                  ///< mu [-]
-  /// beta = ln e / sqrt(ln^2 e + pi^2) [-] (<= 0), the damping ratio of the restitution laws.
-  double damping_ratio = 0;
+  /// beta = ln e / sqrt(ln^2 e + pi^2) [-], in (-1, 0]: the restitution parameter of the damped
+  /// laws (Tsuji et al. 1992, LIGGGHTS); the linear oscillator's damping ratio is -beta.
+  double restitution_beta = 0;
   /// sqrt(4 G*/E*) = sqrt(S_t/S_n) [-]: turns the Hertz-Mindlin normal damping into the tangential one.
   double sqrt_tangential_to_normal_stiffness = 0;
 };
@@ -65,8 +66,9 @@ inline double compliance_g(const Material& m) {
 }
 }  // namespace detail
 
-/// beta(e) = ln e / sqrt(ln^2 e + pi^2): e = 1 gives 0 (no damping).
-inline double restitution_damping_ratio(double restitution) {
+/// beta(e) = ln e / sqrt(ln^2 e + pi^2), in (-1, 0]: e = 1 gives 0 (no damping); the damping
+/// ratio of the equivalent linear oscillator is -beta.
+inline double restitution_beta(double restitution) {
   const double l = std::log(restitution);
   return l / std::sqrt(l * l + 3.14159265358979323846 * 3.14159265358979323846);
 }
@@ -87,7 +89,7 @@ inline PairMaterial pair_material(const Material& a, const std::optional<Materia
   }
   p.effective_youngs_modulus = 1.0 / ce;
   p.effective_shear_modulus = 1.0 / cg;
-  p.damping_ratio = restitution_damping_ratio(p.restitution);
+  p.restitution_beta = restitution_beta(p.restitution);
   p.sqrt_tangential_to_normal_stiffness =
       std::sqrt(4.0 * p.effective_shear_modulus / p.effective_youngs_modulus);
   return p;

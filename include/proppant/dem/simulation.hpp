@@ -137,17 +137,32 @@ class Simulation {
     return static_cast<Index>(counters_.size()) - 1;
   }
 
+  /// Add an insertion region; its particles count in the time-step check from now on
+  /// (InvalidParameter if dt is unsafe for them). Returns its index for insertion_report().
   Index add_insertion_region(const InsertionParams& p) {
     constexpr const char* who = "InsertionRegion";
+    for (int k = 0; k < 3; ++k) {
+      require_finite(who, "lo", p.lo[k]);
+      require_finite(who, "hi", p.hi[k]);
+      require_finite(who, "velocity", p.velocity[k]);
+    }
     require_non_negative(who, "mass_rate", p.mass_rate);
     require_positive(who, "radius", p.radius);
     require_positive(who, "max_attempts_per_particle", p.max_attempts_per_particle);
-    check_material(p.material);
+    if (p.material < 0 || p.material >= static_cast<Index>(materials_.size()))
+      throw_invalid(who, "material", static_cast<double>(p.material),
+                    "[0, " + std::to_string(materials_.size() - 1) + "]");
     for (int k = 0; k < 3; ++k)
       if (!(p.hi[k] - p.lo[k] >= 2.0 * p.radius))
         throw_invalid(who, "region size / diameter", (p.hi[k] - p.lo[k]) / (2.0 * p.radius),
                       "[1, inf) (the region is too small for one particle)");
     inserters_.push_back({p, {}, 0.0});
+    try {
+      check_time_step();
+    } catch (...) {
+      inserters_.pop_back();
+      throw;
+    }
     return static_cast<Index>(inserters_.size()) - 1;
   }
 
@@ -221,7 +236,13 @@ class Simulation {
   long long step_count() const { return steps_; }
   const NeighbourList& neighbour_list() const { return history_.list; }
   long long rebuild_count() const { return rebuilds_; }
-  double skin() const { return params_.skin > 0 ? params_.skin : 0.5 * max_radius(); }
+  /// Verlet skin: Params::skin, or half the largest radius present or to be inserted.
+  double skin() const {
+    if (params_.skin > 0) return params_.skin;
+    double r = max_radius();
+    for (const auto& ins : inserters_) r = std::max(r, ins.params.radius);
+    return 0.5 * r;
+  }
 
   /// Number of particle-particle and particle-wall contacts in the last force evaluation.
   long long contact_count() const { return pair_contacts_ + wall_contacts_; }
@@ -231,11 +252,16 @@ class Simulation {
   long long wall_contact_count() const { return wall_contacts_; }
 
   /// The largest step allowed by the Rayleigh and Hertz criteria for the current particles.
+  /// The particles that insertion regions will add count as present.
   double stable_time_step() const {
     std::vector<double> rmin(materials_.size(), 1e300);
     for (std::size_t i = 0; i < particles_.position.size(); ++i) {
       const auto k = static_cast<std::size_t>(particles_.material[i]);
       rmin[k] = std::min(rmin[k], particles_.radius[i]);
+    }
+    for (const auto& ins : inserters_) {
+      const auto k = static_cast<std::size_t>(ins.params.material);
+      rmin[k] = std::min(rmin[k], ins.params.radius);
     }
     return detail::stable_time_step(materials_, pair_, rmin, walls_.material, params_.max_impact_speed,
                                     params_.time_step_safety_fraction);
@@ -296,7 +322,8 @@ class Simulation {
     for (auto& ins : inserters_)
       if (detail::insert(
               ins, P, materials_[static_cast<std::size_t>(ins.params.material)], domain_, rng_,
-              params_.gravity, [&] { return max_radius(); }, dt))
+              params_.gravity, [&] { return max_radius(); },
+              [&](const Vec3& x, double r) { return touches_a_wall(x, r); }, dt))
         force_rebuild_ = true;
     if (force_rebuild_ || history_.list.needs_rebuild(P.position)) rebuild();
     compute_forces();
@@ -326,8 +353,17 @@ class Simulation {
     return r;
   }
 
+  /// Whether a sphere (x, r) would overlap a wall (insertion keeps clear of walls).
+  bool touches_a_wall(const Vec3& x, double r) const {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      Vec3 image;
+      if (walls_.touch(w, x, r, domain_, image).distance < r) return true;
+    }
+    return false;
+  }
+
   void check_time_step() const {
-    if (params_.time_step_check == TimeStepCheck::enforce && !particles_.empty()) {
+    if (params_.time_step_check == TimeStepCheck::enforce && (!particles_.empty() || !inserters_.empty())) {
       const double dt_max = stable_time_step();
       if (params_.time_step > dt_max)
         throw InvalidParameter(

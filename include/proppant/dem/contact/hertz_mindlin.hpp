@@ -73,8 +73,8 @@ struct HertzMindlin {
     const L kn = (2.0 / 3.0) * sn;
     constexpr double minus_2_sqrt_5_6 = -1.8257418583505538;  // -2 sqrt(5/6)
     L gn = detail::splat<L>(0.0), gt = detail::splat<L>(0.0);
-    if (p.damping_ratio != 0.0) {
-      gn = (minus_2_sqrt_5_6 * p.damping_ratio) * detail::lane_sqrt(sn * effective_mass);
+    if (p.restitution_beta != 0.0) {
+      gn = (minus_2_sqrt_5_6 * p.restitution_beta) * detail::lane_sqrt(sn * effective_mass);
       gt = gn * p.sqrt_tangential_to_normal_stiffness;  // sqrt(S_t m*) = sqrt(S_n m*) sqrt(S_t/S_n)
     }
     L fn = kn * c.overlap - gn * c.normal_velocity;

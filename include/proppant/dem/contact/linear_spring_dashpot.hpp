@@ -42,8 +42,8 @@ struct LinearSpringDashpot {
   Vec3 force(const PairMaterial& p, const ContactKinematics& k, Vec3& history, double dt) const {
     const double kn = params_.normal_stiffness;
     const double kt = kn * params_.tangential_stiffness_ratio;
-    const double gn = -2.0 * p.damping_ratio * std::sqrt(k.effective_mass * kn);
-    const double gt = -2.0 * p.damping_ratio * std::sqrt(k.effective_mass * kt);
+    const double gn = -2.0 * p.restitution_beta * std::sqrt(k.effective_mass * kn);
+    const double gt = -2.0 * p.restitution_beta * std::sqrt(k.effective_mass * kt);
     double fn = kn * k.overlap - gn * k.normal_velocity;
     if (params_.normal_force == NormalForce::clamp_at_zero && fn < 0.0) fn = 0.0;
     const Vec3 ft = detail::tangential_force_with_history(

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "proppant/core/error.hpp"
+#include "proppant/dem/detail/velocity_verlet.hpp"
 #include "proppant/dem/material.hpp"
 #include "proppant/dem/particle_set.hpp"
 #include "proppant/dem/time_step.hpp"
@@ -82,7 +83,10 @@ class DemMonitor {
     }
     if (all_finite) return;
     for (std::size_t i = 0; i < P.position.size(); ++i) {
-      if (!std::isfinite(P.velocity[i].squaredNorm() + P.position[i].squaredNorm())) {
+      bool finite = true;
+      for (int k = 0; k < 3; ++k)
+        finite = finite && finite_bits(P.velocity[i][k]) && finite_bits(P.position[i][k]);
+      if (!finite) {
         throw InstabilityError("Simulation: velocity or position of particle " + std::to_string(i) + " (id " +
                                std::to_string(P.id[i]) + ") is not finite at t = " +
                                proppant::detail::format_value(time) + " s, step " + std::to_string(steps));

@@ -44,12 +44,13 @@ struct Inserter {
 };
 
 /// Advance `ins` by one step of length dt: insert the particles owed into P (body force
-/// m g until the next force evaluation); max_radius() gives the largest radius present.
-/// Returns true when the region added or tried to add particles (the lists then need a
-/// rebuild).
-template <class MaxRadius>
+/// m g until the next force evaluation); max_radius() gives the largest radius present,
+/// touches_wall(x, r) whether a sphere there would overlap a wall (such draws are rejected like
+/// overlaps with particles). Returns true when the region added or tried to add particles (the
+/// lists then need a rebuild).
+template <class MaxRadius, class TouchesWall>
 bool insert(Inserter& ins, ParticleSet& P, const Material& mat, const Domain& domain, Rng& rng,
-            const Vec3& gravity, MaxRadius&& max_radius, double dt) {
+            const Vec3& gravity, MaxRadius&& max_radius, TouchesWall&& touches_wall, double dt) {
   const InsertionParams& p = ins.params;
   const double mp = mat.density * 4.0 / 3.0 * pi * p.radius * p.radius * p.radius;
   ins.owed += p.mass_rate * dt;
@@ -79,7 +80,7 @@ bool insert(Inserter& ins, ParticleSet& P, const Material& mat, const Domain& do
           break;
         }
       }
-      if (overlap) continue;
+      if (overlap || touches_wall(x, p.radius)) continue;
       ParticleSpec s;
       s.position = x;
       s.velocity = p.velocity;

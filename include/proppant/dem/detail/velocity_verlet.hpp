@@ -14,8 +14,9 @@
 /// tangential histories are not touched here: they advance once per step inside the force
 /// evaluation (arXiv 2410.14798 reports artefacts when history updates and half steps mix).
 
-#include <cmath>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 
 #include "proppant/core/types.hpp"
 #include "proppant/dem/particle_set.hpp"
@@ -39,20 +40,28 @@ void kick_and_drift(ParticleSet& P, double dt, Moved&& moved) {
   }
 }
 
+/// True unless x is NaN or infinite, decided on the bits (all exponent bits set), so that
+/// -ffast-math (which lets the compiler assume finite values) cannot fold the test away.
+inline bool finite_bits(double x) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+  return (std::bit_cast<std::uint64_t>(x) & exponent) != exponent;
+}
+
 /// final_integrate: second half kick with the new forces. Returns false when some velocity or
-/// position is not finite.
+/// position is not finite (a NaN or infinity in any component makes the running sum NaN or
+/// infinite; a finite sum that overflows is reported too, which only a run at ~1e300 m/s meets).
 inline bool final_kick(ParticleSet& P, double dt) {
   const double h = 0.5 * dt;
   const std::size_t m = P.position.size();
-  double finite = 0;  // stays finite unless some velocity or position is NaN/inf
+  double sum = 0;
   for (std::size_t i = 0; i < m; ++i) {
     const double im = P.inverse_mass[i];
     if (im == 0.0) continue;
     P.velocity[i] += (h * im) * (P.force[i] + P.external_force[i]);
     P.angular_velocity[i] += (h * P.inverse_inertia[i]) * (P.torque[i] + P.external_torque[i]);
-    finite += 0.0 * (P.velocity[i].sum() + P.position[i].sum());
+    sum += P.velocity[i].cwiseAbs().sum() + P.position[i].cwiseAbs().sum();
   }
-  return std::isfinite(finite);
+  return finite_bits(sum);
 }
 
 }  // namespace proppant::dem::detail
