@@ -6,12 +6,15 @@
 //
 // test4.csv has the columns incident_angle_deg, tangential_restitution (of the centre
 // velocity), angular_velocity_rad_s (|omega'|) and rebound_angle_deg (of the contact point)
-// for the aluminium-oxide sphere at 5, 10, ..., 85 degrees, as in the paper's figures.
+// for the aluminium-oxide sphere from 0 to 90 degrees every 2.5 degrees (end points 0.001 deg
+// inside), as in the paper's figures; test5*.csv from Vt = 0.1 m/s, test6*.csv a sphere spinning
+// on the plane; all with the default law (tensile damped tail, LIGGGHTS' Coulomb cap).
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "proppant/dem/validation/chung_ooi.hpp"
 #include "proppant/io/csv.hpp"
@@ -26,6 +29,25 @@ using namespace proppant::dem;
 using chung_ooi::Body;
 
 namespace {
+// Test 4: 0-90 deg, every 2.5 deg. The end points are taken 0.001 deg inside: at 0 deg the
+// tangential restitution v_x'/v_x is 0/0, at 90 deg the sphere never reaches the plane.
+std::vector<double> test4_angles() {
+  std::vector<double> a;
+  for (int k = 0; k <= 36; ++k) a.push_back(2.5 * k);
+  a.front() = 1e-3;
+  a.back() = 90.0 - 1e-3;
+  return a;
+}
+// Test 5 from 0.1 m/s (stick) to 70 m/s (gross sliding from Vt/Vn = 3.5 mu (1 + e) = 2.1).
+std::vector<double> test5_speeds() {
+  return {0.1,  0.2,  0.5,  1.0,  2.0,  3.0,  4.0,  5.0,  6.0, 8.0,
+          10.0, 12.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0};
+}
+// Test 6: sliding for R w > 3.5 mu (1 + e) Vn = 0.42 m/s, w > 4.2 rad/s.
+std::vector<double> test6_spins() {
+  return {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0};
+}
+
 int run(int argc, char** argv) {
   std::string out_dir = "example_02_output";
   chung_ooi::RunOptions opt;
@@ -104,14 +126,14 @@ int run(int argc, char** argv) {
     for (int which = 0; which < 2; ++which) {
       const Material m = chung_ooi::with(
           which == 0 ? chung_ooi::aluminium_oxide() : chung_ooi::aluminium_alloy_test4(), e, mu);
-      for (int deg = 5; deg <= 85; deg += 5) {
+      for (double deg : test4_angles()) {
         const double th = deg * pi / 180.0;
         const Vec3 v0(v * std::sin(th), 0, -v * std::cos(th));
         const auto r = chung_ooi::sphere_on_plane(Body{m, R, v0, Vec3::Zero()}, opt);
         const Vec3 vcp = r.velocity_a + r.angular_velocity_a.cross(Vec3(0, 0, -R));
         const double et = r.velocity_a.x() / v0.x(), w = std::abs(r.angular_velocity_a.y());
         const double ang = std::atan2(vcp.x(), vcp.z()) * 180.0 / pi;
-        (which == 0 ? csv : csv2).row({double(deg), et, w, ang});
+        (which == 0 ? csv : csv2).row({deg, et, w, ang});
         if (which == 0 && deg >= 35) {
           const double tt = std::tan(th);
           rel(et, 1 - mu * (1 + e) / tt);
@@ -133,35 +155,54 @@ int run(int argc, char** argv) {
                                          "angular_velocity_rad_s",
                                          "theory_angular_velocity_rad_s",
                                          "theory_slides"};
+  // The default law's friction impulse in gross sliding: mu * integral |F_n| (its tensile tail
+  // included), in units of m* |v_n| (damped_hertz_impulses); 2 for e = 1.
+  const double abs_impulse_e05 = chung_ooi::damped_hertz_impulses(0.5).abs_impulse;
   {
-    io::CsvWriter csv(out / "test5.csv", cols);
     const double R = 1e-5, vn = 5.0, mu = 0.3;
-    const Material m = chung_ooi::with(chung_ooi::steel(), 1.0, mu);
-    const Body b0{m, R, Vec3::Zero(), Vec3::Zero()};
-    for (double vt : {1.0, 2.0, 5.0, 8.0, 10.0, 12.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0}) {
-      const Body b{m, R, Vec3(vt, 0, -vn), Vec3::Zero()};
-      const auto r = chung_ooi::sphere_on_plane(b, opt);
-      const auto rb = chung_ooi::rigid_body_sliding(Vec3::UnitZ(), 1.0, mu, 1 / chung_ooi::sphere_mass(b0),
-                                                    chung_ooi::sphere_inv_inertia(b0), R, b.velocity,
-                                                    Vec3::Zero(), 0, 0, 0, Vec3::Zero(), Vec3::Zero());
-      sliding_row(csv, vt, r, rb, 0, 1);
+    for (int which = 0; which < 2; ++which) {
+      io::CsvWriter csv(out / (which == 0 ? "test5.csv" : "test5_polyethylene.csv"), cols);
+      const Material m =
+          chung_ooi::with(which == 0 ? chung_ooi::steel() : chung_ooi::polyethylene(), 1.0, mu);
+      const Body b0{m, R, Vec3::Zero(), Vec3::Zero()};
+      for (double vt : test5_speeds()) {
+        const Body b{m, R, Vec3(vt, 0, -vn), Vec3::Zero()};
+        const auto r = chung_ooi::sphere_on_plane(b, opt);
+        const auto rb = chung_ooi::rigid_body_sliding(Vec3::UnitZ(), 1.0, mu, 1 / chung_ooi::sphere_mass(b0),
+                                                      chung_ooi::sphere_inv_inertia(b0), R, b.velocity,
+                                                      Vec3::Zero(), 0, 0, 0, Vec3::Zero(), Vec3::Zero());
+        sliding_row(csv, vt, r, rb, 0, 1);
+      }
     }
   }
-  auto clamped = opt;
-  clamped.normal_force = NormalForce::clamp_at_zero;
-  const double e_clamped = 0.550;  // clamped law at e = 0.5 (reference table, test 3)
+  // Test 6 as in the paper: a sphere spinning about y hits the plane z = 0 at Vn = 0.2 m/s.
+  for (int which = 0; which < 2; ++which) {
+    io::CsvWriter csv(out / (which == 0 ? "test6.csv" : "test6_nylon.csv"), cols);
+    const Material m =
+        chung_ooi::with(which == 0 ? chung_ooi::aluminium_alloy() : chung_ooi::nylon(), 0.5, 0.4);
+    const double R = 0.1;
+    for (double w : test6_spins()) {
+      const Body a{m, R, Vec3(0, 0, -0.2), Vec3(0, w, 0)};
+      const auto r = chung_ooi::sphere_on_plane(a, opt);
+      const auto rb = chung_ooi::rigid_body_sliding(
+          Vec3::UnitZ(), 0.5, 0.4, 1 / chung_ooi::sphere_mass(a), chung_ooi::sphere_inv_inertia(a), R,
+          a.velocity, a.angular_velocity, 0, 0, 0, Vec3::Zero(), Vec3::Zero(), abs_impulse_e05);
+      sliding_row(csv, w, r, rb, 0, 1);
+    }
+  }
+  // Two spinning spheres (the suite's other form of test 6) and test 8, default law.
   for (int test : {6, 8}) {
-    io::CsvWriter csv(out / ("test" + std::to_string(test) + ".csv"), cols);
+    io::CsvWriter csv(out / (test == 6 ? "test6_two_spheres.csv" : "test8.csv"), cols);
     const Material m = chung_ooi::with(chung_ooi::aluminium_alloy(), 0.5, 0.4);
     const double r1 = 0.1, r2 = test == 6 ? 0.1 : 0.5;
     for (double w : {1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0}) {
       const Body a{m, r1, Vec3(0.2, 0, 0), Vec3(0, 0, w)};
       const Body b{m, r2, Vec3(-0.2, 0, 0), test == 6 ? Vec3(0, 0, w) : Vec3::Zero()};
-      const auto r = chung_ooi::sphere_on_sphere(a, b, clamped);
+      const auto r = chung_ooi::sphere_on_sphere(a, b, opt);
       const auto rb = chung_ooi::rigid_body_sliding(
-          -Vec3::UnitX(), e_clamped, 0.4, 1 / chung_ooi::sphere_mass(a), chung_ooi::sphere_inv_inertia(a), r1,
+          -Vec3::UnitX(), 0.5, 0.4, 1 / chung_ooi::sphere_mass(a), chung_ooi::sphere_inv_inertia(a), r1,
           a.velocity, a.angular_velocity, 1 / chung_ooi::sphere_mass(b), chung_ooi::sphere_inv_inertia(b), r2,
-          b.velocity, b.angular_velocity);
+          b.velocity, b.angular_velocity, abs_impulse_e05);
       sliding_row(csv, w, r, rb, 1, 2);
     }
   }

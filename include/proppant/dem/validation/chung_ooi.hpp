@@ -196,11 +196,59 @@ ImpactResult sphere_on_sphere(const Body& a, const Body& b, RunOptions o = {}, M
       [&] { return std::abs(P.force[0].x()); });
 }
 
+/// Normal impulses of the damped Hertz law (hertz_mindlin.hpp) in units of m* |v_n|, from an
+/// independent integration of the one-dimensional impact ODE
+///   m* delta'' = -(k_n delta + g delta'),  k_n = 4/3 E* sqrt(R* delta),
+///   g = 2 sqrt(5/6) (-beta) sqrt(2 E* sqrt(R* delta) m*),
+/// written in Hertz units (delta / delta_max, t v / delta_max), where it depends on beta(e) only.
+/// Classical RK4 at 20000 steps per unit time (contact lasts ~2.9 units); `tensile` false clamps
+/// the force at zero (NormalForce::clamp_at_zero). Returns the rebound restitution, the impulse
+/// of the compressive part P and that of |F_n| (P + tensile part): a Coulomb bound mu |F_n| acting
+/// throughout a gross-sliding impact transfers mu * abs_impulse, not mu (1 + e).
+struct NormalImpulses {
+  double restitution = 0, positive_impulse = 0, abs_impulse = 0;
+};
+inline NormalImpulses damped_hertz_impulses(double restitution, bool tensile = true) {
+  const double beta = proppant::dem::restitution_beta(restitution);
+  // Hertz units x = delta / delta_max, s = t v / delta_max (delta_max: elastic peak,
+  // delta_max^{5/2} = 15 m* v^2 / (16 E* sqrt(R*))): x'' = -(c1 x^{3/2} + c2 x^{1/4} x'), x(0) = 0,
+  // x'(0) = 1, with c1 = 4/3 * 15/16 = 5/4 and c2 = 2 sqrt(5/6) (-beta) sqrt(2 * 15/16).
+  const double c1 = 1.25;
+  const double c2 = 2.0 * std::sqrt(5.0 / 6.0) * (-beta) * std::sqrt(15.0 / 8.0);
+  auto acc = [&](double x, double u) {
+    if (x <= 0) return 0.0;
+    double fn = c1 * std::pow(x, 1.5) + c2 * std::pow(x, 0.25) * u;
+    if (!tensile) fn = std::max(fn, 0.0);
+    return -fn;
+  };
+  const double h = 1.0 / 20000.0;
+  double x = 0, u = 1, pos = 0, neg = 0;
+  for (long long k = 0; k < 10000000; ++k) {
+    const double k1x = u, k1u = acc(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
+    const double f = -(k1u + 2 * k2u + 2 * k3u + k4u) / 6.0;  // mean force over the step
+    (f >= 0 ? pos : neg) += h * f;
+    const double xn = x + h * (k1x + 2 * k2x + 2 * k3x + k4x) / 6.0;
+    x = xn;
+    u -= h * f;
+    if (x <= 0) break;  // contact over (the last partial step: an O(h) = 5e-5 error)
+  }
+  NormalImpulses r;
+  r.restitution = -u;
+  r.positive_impulse = pos;
+  r.abs_impulse = pos - neg;
+  return r;
+}
+
 /// Rigid-body impulse solution of a frictional impact in the gross-sliding regime
 /// (Chung & Ooi 2011, sec. 2; Maw, Barber & Fawcett 1976): normal impulse
 /// J_n = (1 + e) m* |v_n|, tangential impulse mu J_n opposing the initial slip of the contact
 /// points. `slides` is false when that impulse would reverse the slip (then the body sticks
-/// and the sliding formula does not apply).
+/// and the sliding formula does not apply). `friction_impulse` > 0 replaces the tangential
+/// impulse's mu (1 + e) m*|v_n| by mu * friction_impulse * m*|v_n| (damped_hertz_impulses: the
+/// default law's tensile tail adds to the Coulomb bound mu |F_n|).
 struct RigidBodyOutcome {
   Vec3 velocity_a, angular_velocity_a, velocity_b, angular_velocity_b;
   bool slides = true;
@@ -208,7 +256,7 @@ struct RigidBodyOutcome {
 inline RigidBodyOutcome rigid_body_sliding(const Vec3& n /* from b to a */, double e, double mu,
                                            double ma_inv, double ia_inv, double ra, const Vec3& va,
                                            const Vec3& wa, double mb_inv, double ib_inv, double rb,
-                                           const Vec3& vb, const Vec3& wb) {
+                                           const Vec3& vb, const Vec3& wb, double friction_impulse = 0) {
   RigidBodyOutcome out;
   const Vec3 vr = va - vb;
   const double vn = vr.dot(n);  // < 0
@@ -218,7 +266,7 @@ inline RigidBodyOutcome rigid_body_sliding(const Vec3& n /* from b to a */, doub
   const double jn = -(1.0 + e) * m_eff * vn;
   Vec3 t = Vec3::Zero();
   if (slip.norm() > 0) t = slip / slip.norm();
-  const double jt = mu * jn;
+  const double jt = friction_impulse > 0 ? mu * friction_impulse * m_eff * -vn : mu * jn;
   // slip change from the friction impulse: jt (1/m_a + 1/m_b + r_a^2/I_a + r_b^2/I_b)
   out.slides = jt * (ma_inv + mb_inv + ra * ra * ia_inv + rb * rb * ib_inv) <= slip.norm();
   const Vec3 J = jn * n - jt * t;  // impulse on a
