@@ -157,25 +157,29 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("Chung-Ooi test 6: identical spheres with equal spins follow the rigid-body sliding limit",
-          "[dem][contact][chung_ooi]") {
+TEST_CASE(
+    "Chung-Ooi test 6 (two-sphere form): equal spins follow the rigid-body sliding limit, F_n unclamped",
+    "[dem][contact][chung_ooi]") {
   // Vn = 0.2 m/s each, R = 0.1 m, mu = 0.4, e = 0.5. Both spin +w about z, so the contact points
   // slip at 2 R w; gross sliding for 2 R w > 7 mu (1 + e) Vn (= 0.84 m/s here).
   const double R = 0.1, vn = 0.2, mu = 0.4, e = 0.5;
-  const double e_clamped = 0.550;  // rebound restitution of the clamped law at e = 0.5 (test 3 table)
+  // Unclamped normal force: the friction impulse of the slide is mu integral |F_n| dt, the
+  // tensile tail included (damped_hertz_impulses; 1.6006 m*|v_n| at e = 0.5, against 1 + e =
+  // 1.5), with LAMMPS' criterion, which caps spring plus damper at mu |F_n|. (The default,
+  // LIGGGHTS' cap, lets the damper exceed mu |F_n| while the spring is below it; its reference
+  // is LIGGGHTS itself: chung_ooi_full_range.test.cpp.)
+  const double abs_impulse = chung_ooi::damped_hertz_impulses(e).abs_impulse;
   for (const Material& m0 : {chung_ooi::aluminium_alloy(), chung_ooi::nylon()}) {
     const Material m = chung_ooi::with(m0, e, mu);
     for (double w : {5.0, 10.0, 20.0}) {
       INFO("E = " << m.youngs_modulus << ", w = " << w);
       const Body a{m, R, Vec3(vn, 0, 0), Vec3(0, 0, w)};
       const Body b{m, R, Vec3(-vn, 0, 0), Vec3(0, 0, w)};
-      const auto r = chung_ooi::sphere_on_sphere(
-          a, b,
-          {.normal_force = NormalForce::clamp_at_zero, .coulomb_limit = CoulombLimit::lammps_criterion});
+      const auto r = chung_ooi::sphere_on_sphere(a, b, {.coulomb_limit = CoulombLimit::lammps_criterion});
       const double mi = 1.0 / chung_ooi::sphere_mass(a), ii = chung_ooi::sphere_inv_inertia(a);
       const auto rb =
-          chung_ooi::rigid_body_sliding(-Vec3::UnitX(), e_clamped, mu, mi, ii, R, a.velocity,
-                                        a.angular_velocity, mi, ii, R, b.velocity, b.angular_velocity);
+          chung_ooi::rigid_body_sliding(-Vec3::UnitX(), e, mu, mi, ii, R, a.velocity, a.angular_velocity, mi,
+                                        ii, R, b.velocity, b.angular_velocity, abs_impulse);
       check_sliding(r, rb, mu * (1 + e) * vn, 2.5 * mu * (1 + e) * vn / R, true);
     }
   }
@@ -202,25 +206,25 @@ TEST_CASE("Chung-Ooi test 7: opposite spins give no tangential force, spins unch
 }
 
 TEST_CASE(
-    "Chung-Ooi test 8: a small spinning sphere on a 5x larger sphere follows the rigid-body sliding limit",
+    "Chung-Ooi test 8: a small spinning sphere on a 5x larger sphere follows the rigid-body sliding limit, "
+    "F_n "
+    "unclamped",
     "[dem][contact][chung_ooi]") {
   // Small sphere R = 0.1 m, large 0.5 m (125x the mass), Vn = 0.2 m/s each, mu = 0.4, e = 0.5;
   // the small sphere spins w about z; also checks Hertz with R* = R1 R2 / (R1 + R2).
   const double r1 = 0.1, r2 = 0.5, vn = 0.2, mu = 0.4, e = 0.5;
-  const double e_clamped = 0.550;  // rebound restitution of the clamped law at e = 0.5 (test 3 table)
+  const double abs_impulse = chung_ooi::damped_hertz_impulses(e).abs_impulse;  // as in test 6
   for (const Material& m0 : {chung_ooi::aluminium_alloy(), chung_ooi::nylon()}) {
     const Material m = chung_ooi::with(m0, e, mu);
     for (double w : {10.0, 20.0, 40.0}) {
       INFO("E = " << m.youngs_modulus << ", w = " << w);
       const Body a{m, r1, Vec3(vn, 0, 0), Vec3(0, 0, w)};
       const Body b{m, r2, Vec3(-vn, 0, 0), Vec3::Zero()};
-      const auto r = chung_ooi::sphere_on_sphere(
-          a, b,
-          {.normal_force = NormalForce::clamp_at_zero, .coulomb_limit = CoulombLimit::lammps_criterion});
+      const auto r = chung_ooi::sphere_on_sphere(a, b, {.coulomb_limit = CoulombLimit::lammps_criterion});
       const auto rb = chung_ooi::rigid_body_sliding(
-          -Vec3::UnitX(), e_clamped, mu, 1.0 / chung_ooi::sphere_mass(a), chung_ooi::sphere_inv_inertia(a),
-          r1, a.velocity, a.angular_velocity, 1.0 / chung_ooi::sphere_mass(b),
-          chung_ooi::sphere_inv_inertia(b), r2, b.velocity, b.angular_velocity);
+          -Vec3::UnitX(), e, mu, 1.0 / chung_ooi::sphere_mass(a), chung_ooi::sphere_inv_inertia(a), r1,
+          a.velocity, a.angular_velocity, 1.0 / chung_ooi::sphere_mass(b), chung_ooi::sphere_inv_inertia(b),
+          r2, b.velocity, b.angular_velocity, abs_impulse);
       check_sliding(r, rb, mu * (1 + e) * vn, 2.5 * mu * (1 + e) * vn / r1, true);
     }
     // elastic frictionless version: peak overlap against Hertz with R* and m*
