@@ -3,6 +3,7 @@
 // sliding solution. Writes test1.csv ... test8.csv and PNG figures (plot.py) to --out DIR.
 //
 //   example_02_dem_impact_benchmarks [--out DIR] [--steps-per-contact N]
+//                                    [--contact-lever full_radius|liggghts]
 //
 // test4.csv has the columns incident_angle_deg, tangential_restitution (of the centre
 // velocity), angular_velocity_rad_s (|omega'|) and rebound_angle_deg (of the contact point)
@@ -51,12 +52,16 @@ std::vector<double> test6_spins() {
 int run(int argc, char** argv) {
   std::string out_dir = "example_02_output";
   chung_ooi::RunOptions opt;
+  std::string lever = "full_radius";
   proppant::examples::Args args(
       "example_02_dem_impact_benchmarks",
       "Chung & Ooi (2011) DEM tests 1-8 against Hertz theory and rigid-body limits");
   args.text("--out", out_dir, "output directory")
-      .real("--steps-per-contact", opt.steps_per_contact, "time steps per Hertz contact duration", 5.0, 1e6);
+      .real("--steps-per-contact", opt.steps_per_contact, "time steps per Hertz contact duration", 5.0, 1e6)
+      .choice("--contact-lever", lever, {"full_radius", "liggghts"},
+              "lever arm of the contact point: r (default) or r - delta/2 (LIGGGHTS)");
   args.parse(argc, argv);
+  if (lever == "liggghts") opt.contact_lever = ContactLever::liggghts;
   const std::filesystem::path out = out_dir;
   std::filesystem::create_directories(out);
   double worst = 0;  // largest relative error against theory in the sliding/Hertz checks

@@ -184,3 +184,73 @@ TEST_CASE("The damped Hertz impulse ODE reproduces the clamped restitution table
   }
   CHECK_THAT(chung_ooi::damped_hertz_impulses(1.0).abs_impulse, WithinAbs(2.0, 1e-4));
 }
+
+TEST_CASE("With LIGGGHTS' lever arm r - delta/2 the impacts match LIGGGHTS in every quantity, spin included",
+          "[dem][contact][chung_ooi][full_range]") {
+  // The default lever r differs from LIGGGHTS in the spin of the stick regime (measured: up to
+  // 3.1 % in |w'| in test 4 at 5 deg, 14 % in test 5 at Vt <= 1 m/s, where the net tangential
+  // impulse is a small residue of the stick oscillation); with ContactLever::liggghts the
+  // impact peer measured <= 0.01 % in tests 4 and 5.
+  const chung_ooi::RunOptions o{.contact_lever = ContactLever::liggghts};
+  {
+    const double R = 0.0025, v = 3.9, mu = 0.092, e = 0.98;
+    const Material m = chung_ooi::with(chung_ooi::aluminium_alloy_test4(), e, mu);
+    const auto peer = liggghts("test4", "al_alloy_test4");
+    for (std::size_t i = 0; i < peer.size(); ++i) {
+      INFO("test 4, theta = " << peer[i].x);
+      const double th = peer[i].x * pi / 180.0;
+      const Vec3 v0(v * std::sin(th), 0, -v * std::cos(th));
+      const auto r = chung_ooi::sphere_on_plane(Body{m, R, v0, Vec3::Zero()}, o);
+      const Vec3 vcp = r.velocity_a + r.angular_velocity_a.cross(Vec3(0, 0, -R));
+      CHECK(peer_difference(peer, i, 0, std::abs(r.angular_velocity_a.y())) < 0.03);
+      CHECK(peer_difference(peer, i, 1, std::atan2(vcp.x(), vcp.z()) * 180.0 / pi) < 0.03);
+      CHECK(peer_difference(peer, i, 2, r.velocity_a.x() / v0.x()) < 0.03);
+    }
+  }
+  for (const char* name : {"steel", "polyethylene"}) {
+    const Material m = chung_ooi::with(
+        std::string(name) == "steel" ? chung_ooi::steel() : chung_ooi::polyethylene(), 1.0, 0.3);
+    const auto peer = liggghts("test5", name);
+    for (std::size_t i = 0; i < peer.size(); ++i) {
+      INFO("test 5, " << name << ", Vt = " << peer[i].x);
+      const auto r = chung_ooi::sphere_on_plane(Body{m, 1e-5, Vec3(peer[i].x, 0, -5.0), Vec3::Zero()}, o);
+      CHECK(peer_difference(peer, i, 0, r.angular_velocity_a.y()) < 0.03);
+      CHECK(peer_difference(peer, i, 1, r.velocity_a.x()) < 0.03);
+    }
+  }
+}
+
+TEST_CASE("ContactLever::liggghts shortens the lever of pair and wall torques to r - delta/2",
+          "[dem][contact]") {
+  // After a step the torque is l n x F_t of the last force evaluation, at the current positions:
+  // |T| / |F_t| = l, with l = r (default) or r - delta/2 (LIGGGHTS), for a wall and a pair.
+  const Material m{1e7, 0.3, 2500, 0.5, 0.5};
+  const double r = 1e-3, delta = 2e-5;
+  for (const ContactLever lever : {ContactLever::full_radius, ContactLever::liggghts}) {
+    INFO("lever " << static_cast<int>(lever));
+    Simulation<HertzMindlin>::Params p;
+    p.time_step = 1e-7;
+    p.gravity = Vec3::Zero();
+    p.contact_lever = lever;
+    Simulation<HertzMindlin> sim(Domain(Vec3::Constant(-0.01), Vec3::Constant(0.01)), {m}, p);
+    sim.add_particle({.position = Vec3(0, 0, r - delta), .velocity = Vec3(0.1, 0, 0), .radius = r});
+    sim.add_particle({.position = Vec3(0.005, 0, 0.005), .velocity = Vec3(0, 0.1, 0), .radius = r});
+    sim.add_particle(
+        {.position = Vec3(0.005, 0, 0.005 + 2 * r - delta), .velocity = Vec3(0, -0.1, 0), .radius = r});
+    sim.add_wall(PlaneWall(Vec3::Zero(), Vec3::UnitZ()));
+    sim.step();
+    REQUIRE(sim.wall_contact_count() == 1);
+    REQUIRE(sim.pair_contact_count() == 1);
+    const auto& P = sim.particles();
+    auto tangential = [](const Vec3& f, const Vec3& n) { return (f - f.dot(n) * n).norm(); };
+    const double d_wall = r - P.position[0].z();
+    const Vec3 n_pair = (P.position[1] - P.position[2]).normalized();
+    const double d_pair = 2 * r - (P.position[2] - P.position[1]).norm();
+    const double l_wall = lever == ContactLever::liggghts ? r - 0.5 * d_wall : r;
+    const double l_pair = lever == ContactLever::liggghts ? r - 0.5 * d_pair : r;
+    REQUIRE(tangential(P.force[0], Vec3::UnitZ()) > 0);
+    CHECK_THAT(P.torque[0].norm() / tangential(P.force[0], Vec3::UnitZ()), WithinRel(l_wall, 1e-12));
+    CHECK_THAT(P.torque[1].norm() / tangential(P.force[1], n_pair), WithinRel(l_pair, 1e-12));
+    CHECK_THAT(P.torque[2].norm() / tangential(P.force[2], n_pair), WithinRel(l_pair, 1e-12));
+  }
+}

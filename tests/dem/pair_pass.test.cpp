@@ -51,9 +51,9 @@ RandomPairs make_pairs(int n, std::uint64_t seed, const Domain& dom) {
 }
 
 dem::detail::PairPassData view(RandomPairs& p, const PairMaterial& pm, bool periodic) {
-  return {p.x.data(),   p.v.data(), p.w.data(), p.r.data(), p.im.data(),
-          p.mat.data(), p.F.data(), p.T.data(), &p.list,    p.hist.data(),
-          &pm,          1,          periodic,   4e-6,       0.1};
+  return {p.x.data(), p.v.data(), p.w.data(), p.r.data(),    p.im.data(), p.mat.data(),
+          p.F.data(), p.T.data(), &p.list,    p.hist.data(), &pm,         1,
+          periodic,   4e-6,       0.1,        false};
 }
 }  // namespace
 

@@ -8,7 +8,9 @@ the plane is LIGGGHTS atom type 2 with 1000 E (a rigid plane to 0.1 % in E*, as 
 --wall-stiffness 1 makes it type 1, the sphere's own material, which halves E* and G* but keeps
 G*/E*, so the dimensionless results change only through dt/t_c),
 runs the impacts that examples/02_dem_impact_benchmarks runs with the default law
-(HertzMindlin, tensile damped tail, LIGGGHTS' Coulomb cap):
+(HertzMindlin, tensile damped tail, LIGGGHTS' Coulomb cap), with proppant's
+`Params::contact_lever = ContactLever::liggghts` (lever arm r - delta/2, as LIGGGHTS has it;
+--contact-lever full_radius compares the engine's default lever r instead):
   test 4: |v| = 3.9 m/s at 0-90 deg (Al oxide and the Al alloy), R = 2.5 mm, mu 0.092, e 0.98;
   test 5: Vn = 5 m/s, Vt = 0.1-70 m/s (steel, polyethylene), R = 10 um, mu 0.3, e 1;
   test 6: Vn = 0.2 m/s, spin w_y = 0.5-40 rad/s (Al alloy, nylon), R = 0.1 m, mu 0.4, e 0.5.
@@ -166,13 +168,16 @@ def main():
     ap.add_argument("--work", default=os.path.join(root, "build", "peer_liggghts_impacts"))
     ap.add_argument("--write-reference", default=None)
     ap.add_argument("--limit", type=float, default=0.03)
+    ap.add_argument("--contact-lever", default="liggghts", choices=["liggghts", "full_radius"],
+                    help="proppant's ContactLever: liggghts (r - delta/2, LIGGGHTS' own) or the default")
     ap.add_argument("--wall-stiffness", type=float, default=1000.0,
                     help="E of the wall's atom type / E of the sphere; 1 = the sphere's own type 1")
     a = ap.parse_args()
     global WALL_STIFFNESS
     WALL_STIFFNESS = a.wall_stiffness
-    ours_dir = os.path.join(a.work, "proppant")
-    subprocess.run([a.example, "--out", ours_dir], check=True, stdout=subprocess.DEVNULL)
+    ours_dir = os.path.join(a.work, "proppant_" + a.contact_lever)
+    subprocess.run([a.example, "--out", ours_dir, "--contact-lever", a.contact_lever], check=True,
+                   stdout=subprocess.DEVNULL)
     ref_rows = []
     worst = {}
     for test, mat, csvname, R, mu, e, rows in groups():

@@ -153,7 +153,9 @@ def main():
     work = int(steps) * int(atoms)
     lig_wall = work / float(t)
     lig_cpu_s = marks[-1] - marks[-2]
-    if lig_cpu_s < 0.2 * float(t):
+    # unbuffered output would deliver both lines at exit (timed CPU ~ 0); the test compares with
+    # the settling run's CPU per step (on a loaded machine CPU time is far below wall time)
+    if lig_cpu_s < 0.2 * marks[-2] * a.steps / max(a.settle, 1):
         sys.exit("LIGGGHTS output was not line-buffered: CPU time of the timed run unavailable")
     lig_cpu = work / lig_cpu_s
     # the thermo line of the last step of the timed run: step atoms 2*pairs walls

@@ -79,6 +79,7 @@ class Simulation {
     double max_overlap_fraction = 0.1;                        ///< overlap / min radius that aborts a run
     std::uint64_t seed = 1;                                   ///< RNG seed (insertion)
     ParticleOrdering ordering = ParticleOrdering::insertion;  ///< memory order of particles
+    ContactLever contact_lever = ContactLever::full_radius;   ///< lever arm of contacts
   };
 
   Simulation(const Domain& domain, std::vector<Material> materials, Params params, Law law = Law{})
@@ -435,10 +436,12 @@ class Simulation {
                                  materials_.size(),
                                  domain_.any_periodic(),
                                  dt_history,
-                                 params_.max_overlap_fraction};
+                                 params_.max_overlap_fraction,
+                                 params_.contact_lever == ContactLever::liggghts};
     const std::size_t nc = detail::find_touching(d, n, touch_);
     pair_contacts_ = detail::pair_forces(law_, d, n, touch_.data(), nc, monitor_);
-    const detail::WallPassData wd{&pair_, &rigid_pair_, dt_history, params_.max_overlap_fraction};
+    const detail::WallPassData wd{&pair_, &rigid_pair_, dt_history, params_.max_overlap_fraction,
+                                  params_.contact_lever == ContactLever::liggghts};
     wall_contacts_ = detail::wall_forces(law_, P, history_.walls, walls_, domain_, wd, monitor_);
   }
 

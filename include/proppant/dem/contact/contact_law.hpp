@@ -33,6 +33,13 @@ enum class NormalForce {
   clamp_at_zero   ///< F_n = max(0, ...) (LIGGGHTS `limitForce on`)
 };
 
+/// Lever arm l of a contact: the contact point sits at l n from the centre for the slip
+/// velocity (v_i - v_j - (l_i w_i + l_j w_j) x n) and the torques (l n x F).
+enum class ContactLever {
+  full_radius,  ///< l = r (LAMMPS gran/*/history; the rigid-body theory of Chung & Ooi): default
+  liggghts      ///< l = r - delta/2 for pairs and walls (LIGGGHTS 3.x; measured: impact_peer.py)
+};
+
 /// How the tangential force is limited by Coulomb friction, mu |F_n|.
 enum class CoulombLimit {
   /// LIGGGHTS 3.x `tangential_model_history.h` (the dissertation's engine): the spring force

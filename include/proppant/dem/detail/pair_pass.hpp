@@ -59,7 +59,8 @@ struct PairPassData {
   std::size_t n_materials;
   bool periodic;
   double dt;
-  double overlap_limit;  ///< max_overlap_fraction
+  double overlap_limit;           ///< max_overlap_fraction
+  bool lever_minus_half_overlap;  ///< ContactLever::liggghts: l = r - delta/2
 };
 
 /// Pass 1: compact the touching entries of the n particles' rows into touch (resized as
@@ -133,6 +134,10 @@ PROPPANT_DEM_INLINE void contact_block(const Law& law, const PairMaterial& pm, c
   }
   ContactLanes<L> c;
   pair_normal(dx, dy, dz, radius_sum, c);
+  if (d.lever_minus_half_overlap) {
+    li = li - 0.5 * c.overlap;
+    lj = lj - 0.5 * c.overlap;
+  }
   const L vrx = gather(d.v, i, 0) - gather(d.v, j, 0);
   const L vry = gather(d.v, i, 1) - gather(d.v, j, 1);
   const L vrz = gather(d.v, i, 2) - gather(d.v, j, 2);

@@ -40,7 +40,8 @@ struct SimulationCheckpoint {
     const auto& p = s.params_;
     put(c, p.gravity);
     c << p.time_step_safety_fraction << static_cast<std::int32_t>(p.time_step_check) << p.max_impact_speed
-      << p.skin << p.max_overlap_fraction << static_cast<std::int32_t>(p.ordering);
+      << p.skin << p.max_overlap_fraction << static_cast<std::int32_t>(p.ordering)
+      << static_cast<std::int32_t>(p.contact_lever);
     using LawParams = std::decay_t<decltype(s.law_.params())>;
     if constexpr (std::has_unique_object_representations_v<LawParams>) c << s.law_.params();
     return io::detail::fnv1a(c.bytes());

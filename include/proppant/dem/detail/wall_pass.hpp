@@ -111,6 +111,7 @@ struct WallPassData {
   const std::vector<PairMaterial>* rigid_pair;  ///< per particle material, rigid wall
   double dt;
   double overlap_limit;
+  bool lever_minus_half_overlap;  ///< ContactLever::liggghts: l = r - delta/2
 };
 
 /// Wall contacts of the candidates `entries`; returns how many touch.
@@ -136,7 +137,7 @@ long long wall_forces(const Law& law, ParticleSet& P, std::vector<WallEntry>& en
       continue;
     }
     ++contacts;
-    const double li = r;  // full radius as for pairs
+    const double li = d.lever_minus_half_overlap ? r - 0.5 * (r - t.distance) : r;
     ContactLanes<double> c;
     c.nx = t.normal.x();
     c.ny = t.normal.y();

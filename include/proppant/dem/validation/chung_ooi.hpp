@@ -79,6 +79,7 @@ struct RunOptions {
   proppant::dem::NormalForce normal_force = proppant::dem::NormalForce::allow_tensile;
   proppant::dem::CoulombLimit coulomb_limit = proppant::dem::CoulombLimit::liggghts;
   double steps_per_contact = 1000;  ///< t_c / dt
+  proppant::dem::ContactLever contact_lever = proppant::dem::ContactLever::full_radius;
 };
 
 namespace detail {
@@ -138,6 +139,7 @@ ImpactResult sphere_on_plane(const Body& a, RunOptions o = {}) {
   sp.gravity = Vec3::Zero();
   sp.max_impact_speed = std::max(vn, 1e-3);
   sp.skin = 0.2 * a.radius;
+  sp.contact_lever = o.contact_lever;
   const double L = 100 * a.radius;
   Simulation<Law> sim(
       Domain(Vec3(-L, -L, -L), Vec3(L, L, L)), {a.material}, sp,
@@ -172,6 +174,7 @@ ImpactResult sphere_on_sphere(const Body& a, const Body& b, RunOptions o = {}, M
   sp.gravity = Vec3::Zero();
   sp.max_impact_speed = std::max(vn, 1e-3);
   sp.skin = 0.2 * std::min(a.radius, b.radius);
+  sp.contact_lever = o.contact_lever;
   const double L = 100 * std::max(a.radius, b.radius);
   Simulation<Law> sim(
       Domain(Vec3(-L, -L, -L), Vec3(L, L, L)), {a.material, b.material}, sp,
