@@ -6,10 +6,12 @@
 
 #include "proppant/core/solvers/gmres.hpp"
 #include "proppant/core/solvers/linear_operator.hpp"
+#include "proppant/ddm/contact_conditions.hpp"
 #include "proppant/ddm/coplanar_operator.hpp"
 #include "proppant/ddm/elastic_medium.hpp"
 #include "proppant/ddm/element_kernel.hpp"
 #include "proppant/ddm/influence_matrix.hpp"
+#include "proppant/ddm/network/fracture_network.hpp"
 #include "proppant/ddm/network/natural_fracture_crossing.hpp"
 #include "proppant/ddm/network_operator.hpp"
 #include "proppant/ddm/non_penetration.hpp"
