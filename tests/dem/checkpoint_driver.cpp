@@ -21,7 +21,7 @@ constexpr long long n1 = 1500, n2 = 1500;
 
 Simulation<HertzMindlin> configuration() {
   Simulation<HertzMindlin>::Params p;
-  p.time_step = 4e-6;
+  p.time_step = 3.5e-6;  // safe for the inserted r = 0.15 mm too (the check covers insertion regions)
   p.skin = 5e-5;
   p.seed = 77;
   p.gravity = Vec3(2.0, 0, -9.81);
