@@ -11,3 +11,5 @@
 #include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/solid_mask.hpp"
 #include "proppant/cfd/turbulence.hpp"
+#include "proppant/cfd/turbulence/channel.hpp"
+#include "proppant/cfd/turbulence/k_epsilon.hpp"

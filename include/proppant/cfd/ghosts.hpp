@@ -62,6 +62,10 @@ class GhostFiller {
   GhostFiller(const MacGrid& grid, const BoxBoundary& bc, const FaceLayout& layout)
       : grid_(grid), bc_(bc), l_(layout) {}
 
+  /// The grid and the box-face conditions (read by transported turbulence closures).
+  const MacGrid& grid() const { return grid_; }
+  const BoxBoundary& boundary() const { return bc_; }
+
   /// Periodic wrap of a face or cell field along axis a: index -1 <- n-1, n <- 0, n+1 <- 1.
   void wrap(Field3<double>& fld, int a) const {
     const Index sa = l_.stride(a);

@@ -129,6 +129,9 @@ class IncompressibleFlow {
   const BoxBoundary& boundary() const { return bc_; }
   const Params& params() const { return params_; }
   const Fluid& fluid() const { return viscosity_.fluid(); }
+  /// The turbulence policy (a transported closure's fields: k, epsilon; set_state to initialise).
+  const Turbulence& turbulence() const { return viscosity_.turbulence(); }
+  Turbulence& turbulence() { return viscosity_.turbulence(); }
   /// Face flags, solid cells and the loops over them.
   const FaceLayout& layout() const { return layout_; }
   double time() const { return time_; }

@@ -38,6 +38,8 @@ class ViscosityField {
  public:
   /// True when eta is one number (Newtonian, laminar): no field, no per-step update.
   static constexpr bool constant = !Fluid::shear_dependent && !Turbulence::adds_viscosity;
+  /// True for a closure with its own fields (k-epsilon): turbulence.hpp.
+  static constexpr bool transported = is_transported_turbulence<Turbulence>;
 
   ViscosityField(const MacGrid& grid, Fluid fluid, Turbulence turbulence)
       : fluid_(std::move(fluid)), turbulence_(std::move(turbulence)) {
@@ -53,11 +55,16 @@ class ViscosityField {
         u_prev_[c] = grid.make_field();
         stress_t_[c] = grid.make_field();
       }
+      if constexpr (transported) {
+        eta_mol_ = grid.make_field();
+        turbulence_.attach(grid);
+      }
     }
   }
 
   const Fluid& fluid() const { return fluid_; }
   const Turbulence& turbulence() const { return turbulence_; }
+  Turbulence& turbulence() { return turbulence_; }
   /// The constant viscosity [Pa s] (0 for a variable one).
   double eta_const() const { return eta_const_; }
   /// Viscosity at cell q [Pa s].
@@ -105,6 +112,9 @@ class ViscosityField {
         L.for_active(c, [&](Index q) {
           stress_t_[c][q] = inv_rho * stencil::transposed_stress(L, eta_cell_, eta_edge_, ue, c, q);
         });
+    // A transported closure moves its fields over the step with the mid-step velocity.
+    if constexpr (transported)
+      turbulence_.advance(TurbulenceFlowState{L, ghosts, ue, total_, eta_mol_, density}, dt);
     for (int c = 0; c < 3; ++c) u_prev_[c] = u[c];
   }
 
@@ -139,7 +149,8 @@ class ViscosityField {
     auto eta_of = [&](double gamma2) {
       const double g = std::sqrt(std::max(gamma2, 0.0));
       double e = fluid_.viscosity(g);
-      if constexpr (Turbulence::adds_viscosity) e += turbulence_.eddy_viscosity(g, density, hmin);
+      if constexpr (Turbulence::adds_viscosity && !transported)
+        e += turbulence_.eddy_viscosity(g, density, hmin);
       return e;
     };
     // Cell pass: 2 sum (d_i u_i)^2 plus the edge averages; eta_cell from the full gamma^2.
@@ -163,6 +174,19 @@ class ViscosityField {
         eta_max = std::max(eta_max, e);
       }
     });
+    if constexpr (transported) {
+      // eta_cell_ holds the fluid's viscosity here; the closure reads it, then eta_t is added.
+      eta_mol_ = eta_cell_;
+      turbulence_.eddy_viscosity(TurbulenceFlowState{L, ghosts, u, total_, eta_mol_, density});
+      eta_min = std::numeric_limits<double>::infinity();
+      eta_max = 0.0;
+      L.for_cells([&](Index, Index, Index, Index q) {
+        if (L.is_solid(q)) return;
+        eta_cell_[q] += turbulence_.cell_eddy_viscosity(q);
+        eta_min = std::min(eta_min, eta_cell_[q]);
+        eta_max = std::max(eta_max, eta_cell_[q]);
+      });
+    }
     ghosts.cell_neumann(eta_cell_);
     ghosts.cell_neumann(total_);
     for (int pidx = 0; pidx < 3; ++pidx) ghosts.cell_neumann(g_cell_[pidx]);
@@ -182,7 +206,9 @@ class ViscosityField {
             const std::array<Index, 4> cells{q, q - sa, q - sb, q - sa - sb};
             double rest = 0.0;
             for (Index cq : cells) rest += total_[cq] - g_cell_[pidx][cq];
-            out[q] = eta_of(out[q] + 0.25 * rest);
+            double e = eta_of(out[q] + 0.25 * rest);
+            if constexpr (transported) e += turbulence_.edge_eddy_viscosity(pidx, q);
+            out[q] = e;
           }
       if (L.periodic(a) && !L.trivial(a)) ghosts.wrap(out, a);
       if (L.periodic(b) && !L.trivial(b)) ghosts.wrap(out, b);
@@ -216,6 +242,7 @@ class ViscosityField {
   double eta_const_ = 0.0;
   double eta_range_ = 0.0;
   Field3<double> eta_cell_, total_;
+  Field3<double> eta_mol_;  // the fluid's viscosity at cells (transported closures only)
   std::array<Field3<double>, 3> eta_edge_, g_cell_;
   // u^{n-1}, overwritten by the mid-step extrapolation while eta is evaluated, then u^n again.
   std::array<Field3<double>, 3> u_prev_;

@@ -1,0 +1,275 @@
+// Verification of the k-epsilon turbulence policy (cfd/turbulence/): wall function against the
+// log law, the source terms against the exact decay of homogeneous turbulence, positivity,
+// and fully developed channel flow against the DNS of Moser, Kim & Mansour (1999), the log law
+// and Dean's (1978) correlation.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "proppant/cfd.hpp"
+#include "proppant/cfd/turbulence/channel.hpp"
+#include "proppant/cfd/turbulence/k_epsilon.hpp"
+#include "proppant/io/csv.hpp"
+#include "proppant/rheology.hpp"
+
+using namespace proppant;
+using namespace proppant::cfd;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+static_assert(TurbulenceModel<KEpsilon>);
+static_assert(TransportedTurbulence<KEpsilon>);
+static_assert(!LocalTurbulence<KEpsilon>);
+static_assert(TurbulenceModel<NoTurbulence> && !TransportedTurbulence<NoTurbulence>);
+static_assert(!TurbulenceModel<rheology::Newtonian>);
+
+namespace {
+
+// The DNS mean profile u+(y+) of MKM (1999), tests/cfd/data/mkm1999/ (README there).
+struct DnsProfile {
+  std::vector<double> y_plus, u_plus;
+  double at(double yp) const {
+    REQUIRE(yp >= y_plus.front());
+    REQUIRE(yp <= y_plus.back());
+    const auto it = std::upper_bound(y_plus.begin(), y_plus.end(), yp);
+    const std::size_t i =
+        static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - y_plus.begin(), y_plus.size() - 1));
+    const double t = (yp - y_plus[i - 1]) / (y_plus[i] - y_plus[i - 1]);
+    return u_plus[i - 1] + t * (u_plus[i] - u_plus[i - 1]);
+  }
+  // Bulk velocity U_b+ = int_0^1 U+ d(y/h) (trapezoid over the 129 points).
+  double bulk(double re_tau) const {
+    double s = 0.0;
+    for (std::size_t i = 1; i < y_plus.size(); ++i)
+      s += 0.5 * (u_plus[i] + u_plus[i - 1]) * (y_plus[i] - y_plus[i - 1]) / re_tau;
+    return s;
+  }
+};
+
+DnsProfile read_dns(const std::string& file) {
+  const auto t = io::read_csv(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/" + file);
+  DnsProfile d;
+  d.y_plus = t.column("y_plus");
+  d.u_plus = t.column("u_plus");
+  REQUIRE(d.y_plus.size() == 129);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("Log-law wall function: y*_lam solves y = ln(E y)/kappa and tau_w reproduces the log law",
+          "[cfd][turbulence]") {
+  const LogLawWallFunction wf(0.09, 0.41, 5.2, WallFunctionKind::standard);
+  const double yl = wf.laminar_limit();
+  CHECK_THAT(yl, WithinAbs(std::log(std::exp(0.41 * 5.2) * yl) / 0.41, 1e-12));
+  CHECK_THAT(yl, WithinAbs(11.06, 0.01));
+  // A cell at y+ in the log layer of a flow with u_tau = 0.03 m/s, nu = 1e-6: k in equilibrium
+  // (k = u_tau^2 / sqrt(C_mu)) and U_P on the log law must give tau_w = rho u_tau^2.
+  const double ut = 0.03, nu = 1e-6;
+  for (double yp : {30.0, 100.0, 300.0}) {
+    const double y = yp * nu / ut;
+    const double up = ut * (std::log(yp) / 0.41 + 5.2);
+    const auto v = wf.evaluate(ut * ut / std::sqrt(0.09), y, nu, up);
+    CHECK_THAT(v.y_star, WithinRel(yp, 1e-12));
+    CHECK_THAT(v.shear_stress, WithinRel(ut * ut, 1e-12));
+    // Equilibrium: production = dissipation = u_tau^3 / (kappa y).
+    CHECK_THAT(v.production, WithinRel(ut * ut * ut / (0.41 * y), 1e-12));
+    CHECK_THAT(v.dissipation, WithinRel(ut * ut * ut / (0.41 * y), 1e-12));
+  }
+  // In the sublayer the standard form is laminar; the scalable one stays on the log law at y*_lam.
+  const auto lam = wf.evaluate(1e-6, 1e-4, 1e-6, 0.1);
+  CHECK(lam.y_star < yl);
+  CHECK(lam.wall_viscosity == 0.0);
+  CHECK_THAT(lam.shear_stress, WithinRel(1e-6 * 0.1 / 1e-4, 1e-12));
+  const LogLawWallFunction sc(0.09, 0.41, 5.2, WallFunctionKind::scalable);
+  const auto s = sc.evaluate(1e-6, 1e-4, 1e-6, 0.1);
+  CHECK_THAT(s.shear_stress,
+             WithinRel(1e-6 * 0.1 / 1e-4 * 0.41 * yl / std::log(sc.roughness_parameter() * yl), 1e-12));
+}
+
+TEST_CASE("k-epsilon: homogeneous decay matches the exact solution at first order in dt",
+          "[cfd][turbulence]") {
+  // No mean flow: dk/dt = -eps, deps/dt = -C2 eps^2 / k, exactly
+  // k(t) = k0 (1 + (C2 - 1) eps0 t / k0)^(-1/(C2 - 1)) (Pope 2000, eq. 10.34 with C2).
+  const double k0 = 1e-2, e0 = 1e-2, c2 = 1.92, t_end = 2.0;
+  auto exact = [&](double t) { return k0 * std::pow(1.0 + (c2 - 1.0) * e0 * t / k0, -1.0 / (c2 - 1.0)); };
+  std::vector<double> err;
+  for (int n : {20, 40, 80}) {
+    const MacGrid grid({2, 2, 2}, Vec3(1.0, 1.0, 1.0));
+    KEpsilon::Params kp;
+    kp.initial_k = k0;
+    kp.initial_dissipation = e0;
+    IncompressibleFlow<rheology::Newtonian, KEpsilon> flow(grid, BoxBoundary{}, rheology::Newtonian({1e-3}),
+                                                           {}, SolidMask{}, KEpsilon(kp));
+    for (int s = 0; s < n; ++s) flow.step(t_end / n);
+    const double k = flow.turbulence().kinetic_energy(1, 1, 1);
+    err.push_back(std::abs(k - exact(t_end)) / exact(t_end));
+  }
+  const double order = std::log2(err[1] / err[2]);
+  INFO("relative errors " << err[0] << " " << err[1] << " " << err[2] << ", order " << order);
+  // First order in dt (backward-Euler sinks): 0.68 % at 80 steps over 2 turbulence time scales k0/eps0.
+  CHECK(err[2] < 1e-2);
+  CHECK_THAT(order, WithinAbs(1.0, 0.1));
+}
+
+namespace {
+
+// Compare a channel result with the DNS profile and the log law; returns the largest relative
+// u+ error against the DNS over all cell centres (all lie outside the viscous sublayer here).
+double max_dns_error(const TurbulentChannelResult& r, const DnsProfile& dns) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.y_plus.size(); ++i) {
+    const double ref = dns.at(std::min(r.y_plus[i], dns.y_plus.back()));
+    const double e = std::abs(r.u_plus[i] - ref) / ref;
+    std::printf("  y+ %8.2f  u+ %8.4f  DNS %8.4f  log law %8.4f  (%+.2f %%)\n", r.y_plus[i], r.u_plus[i], ref,
+                log_law_velocity(r.y_plus[i]), 100.0 * (r.u_plus[i] - ref) / ref);
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("k-epsilon channel at Re_tau 590 (3D, periodic x and z): u_tau and u+(y+) within 5 % of the DNS",
+          "[cfd][turbulence][channel]") {
+  // Reference: Moser, Kim & Mansour (1999), chan590.means (Re_tau = 587.19). Driven at the DNS
+  // bulk velocity U_b+ (trapezoid over the DNS profile), so the DNS friction velocity is 1.
+  const DnsProfile dns = read_dns("chan590_means.csv");
+  TurbulentChannelCase c;
+  c.friction_reynolds = 587.19;
+  c.bulk_velocity = dns.bulk(587.19);
+  CHECK_THAT(c.bulk_velocity, WithinAbs(18.654, 1e-3));
+  c.cells_across = 20;  // first cell centre at y+ = 29
+  c.cells_along = 4;
+  const auto r = run_turbulent_channel(c);
+  REQUIRE(r.steady);
+  const double dean = dean_friction_velocity(c.bulk_velocity, 1.0, 1.0 / c.friction_reynolds);
+  std::printf(
+      "Re_tau 590, 4 x 20 x 4: u_tau = %.5f (DNS 1, Dean %.5f), wall-function u_tau %.5f, y1+ %.2f, %ld "
+      "steps\n",
+      r.friction_velocity, dean, r.wall_friction_velocity, r.first_cell_y_plus, r.steps);
+  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+  CHECK_THAT(r.friction_velocity, WithinRel(dean, 0.05));
+  // The steady momentum balance: the wall function's shear equals the drive.
+  CHECK_THAT(r.wall_friction_velocity, WithinRel(r.friction_velocity, 1e-6));
+  CHECK(max_dns_error(r, dns) < 0.05);
+  // The log law (kappa 0.41, B 5.2) in the log layer, 30 <= y+ <= 0.3 Re_tau.
+  for (std::size_t i = 0; i < r.y_plus.size(); ++i)
+    if (r.y_plus[i] >= 29.0 && r.y_plus[i] <= 0.3 * 587.19)
+      CHECK_THAT(r.u_plus[i], WithinRel(log_law_velocity(r.y_plus[i]), 0.05));
+}
+
+TEST_CASE("k-epsilon channel at Re_tau 395: u_tau and u+(y+) within 5 % of the DNS",
+          "[cfd][turbulence][channel]") {
+  // Reference: MKM (1999) chan395.means (Re_tau = 392.24).
+  const DnsProfile dns = read_dns("chan395_means.csv");
+  TurbulentChannelCase c;
+  c.friction_reynolds = 392.24;
+  c.bulk_velocity = dns.bulk(392.24);
+  CHECK_THAT(c.bulk_velocity, WithinAbs(17.545, 1e-3));
+  c.cells_across = 12;  // y1+ = 33
+  const auto r = run_turbulent_channel(c);
+  REQUIRE(r.steady);
+  const double dean = dean_friction_velocity(c.bulk_velocity, 1.0, 1.0 / c.friction_reynolds);
+  std::printf("Re_tau 395, 3 x 12 x 3: u_tau = %.5f (DNS 1, Dean %.5f), y1+ %.2f\n", r.friction_velocity,
+              dean, r.first_cell_y_plus);
+  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+  CHECK_THAT(r.friction_velocity, WithinRel(dean, 0.05));
+  CHECK(max_dns_error(r, dns) < 0.05);
+}
+
+TEST_CASE("k-epsilon channel: u_tau under grid refinement with the first cell in the log layer",
+          "[cfd][turbulence][channel]") {
+  // y1+ = 58, 42, 29: the standard wall function's range. u_tau must stay within 5 % of the DNS
+  // and move by less than 0.5 % between the grids (finer grids with y1+ < 30 leave the log law:
+  // docs/validation.md lists them).
+  TurbulentChannelCase c;
+  c.friction_reynolds = 587.19;
+  c.bulk_velocity = read_dns("chan590_means.csv").bulk(587.19);
+  c.cells_along = 1;
+  std::vector<double> ut;
+  for (Index n : {10, 14, 20}) {
+    c.cells_across = n;
+    const auto r = run_turbulent_channel(c);
+    REQUIRE(r.steady);
+    std::printf("Re_tau 590, %ld cells across (y1+ %.1f): u_tau = %.5f\n", static_cast<long>(n),
+                r.first_cell_y_plus, r.friction_velocity);
+    CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+    ut.push_back(r.friction_velocity);
+  }
+  const auto [lo, hi] = std::minmax_element(ut.begin(), ut.end());
+  CHECK((*hi - *lo) / *lo < 5e-3);
+}
+
+TEST_CASE("k-epsilon channel: walls as solid cells give the box-wall solution",
+          "[cfd][turbulence][channel]") {
+  // The wall function at a masked (staircase, face-aligned) wall: the same wall distance, the
+  // same mirror, the same edges: the same u_tau to the solver tolerances.
+  TurbulentChannelCase c;
+  c.cells_across = 14;
+  c.cells_along = 2;
+  c.end_time = 40.0;
+  c.steady_tolerance = 0.0;  // the same number of steps for both
+  const auto box = run_turbulent_channel(c);
+  c.walls = ChannelWalls::mask;
+  const auto masked = run_turbulent_channel(c);
+  CHECK_THAT(masked.friction_velocity, WithinRel(box.friction_velocity, 1e-6));
+  REQUIRE(masked.u_plus.size() == box.u_plus.size());
+  for (std::size_t i = 0; i < box.u_plus.size(); ++i)
+    CHECK_THAT(masked.u_plus[i], WithinRel(box.u_plus[i], 1e-6));
+}
+
+TEST_CASE("k-epsilon: the implicit sinks keep k and epsilon positive for any time step",
+          "[cfd][turbulence]") {
+  // One step 1000 turbulence time scales long: explicit Euler would give k = k0 (1 - 1000) < 0.
+  const MacGrid grid({2, 2, 2}, Vec3(1.0, 1.0, 1.0));
+  KEpsilon::Params kp;
+  kp.initial_k = 1e-2;
+  kp.initial_dissipation = 1e-2;
+  IncompressibleFlow<rheology::Newtonian, KEpsilon> flow(grid, BoxBoundary{}, rheology::Newtonian({1e-3}), {},
+                                                         SolidMask{}, KEpsilon(kp));
+  flow.step(1000.0);
+  const double k = flow.turbulence().kinetic_energy(0, 0, 0), e = flow.turbulence().dissipation(0, 0, 0);
+  CHECK(k > 0.0);
+  CHECK(e > 0.0);
+  CHECK(k < 1e-2);
+}
+
+TEST_CASE("k-epsilon: uniform inflow (3.11) decays downstream as homogeneous turbulence, first order in h",
+          "[cfd][turbulence]") {
+  // Inflow x_low at u = b with k_in, eps_in; Outflow x_high; periodic y and z. No shear, and a
+  // Peclet number b L / nu_t of 1e5: the steady k(x) is the homogeneous decay at t = x / b,
+  // k = k_in (1 + (C2 - 1) eps_in x / (b k_in))^(-1/(C2 - 1)). The upwind transport is first order.
+  const double b = 1.0, k_in = 1e-4, e_in = 1e-4, c2 = 1.92, len = 1.0;
+  auto exact = [&](double x) {
+    return k_in * std::pow(1.0 + (c2 - 1.0) * e_in * x / (b * k_in), -1.0 / (c2 - 1.0));
+  };
+  std::vector<double> err;
+  for (Index n : {32, 64, 128}) {
+    const MacGrid grid({n, 1, 1}, Vec3(len, 0.1, 0.1));
+    BoxBoundary bc;
+    bc.set(Face::x_low, uniform_inflow(b)).set(Face::x_high, Outflow{});
+    KEpsilon::Params kp;
+    kp.initial_k = k_in;
+    kp.initial_dissipation = e_in;
+    kp.inflow = [&](const Vec3&) { return KEpsilonValue{k_in, e_in}; };
+    IncompressibleFlow<rheology::Newtonian, KEpsilon> flow(grid, bc, rheology::Newtonian({1e-3}), {},
+                                                           SolidMask{}, KEpsilon(kp));
+    flow.set_velocity([&](const Vec3&) { return Vec3(b, 0.0, 0.0); });
+    flow.advance_to(3.0 * len / b);
+    double e = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      const double x = grid.cell_centre(i, 0, 0)[0];
+      e = std::max(e, std::abs(flow.turbulence().kinetic_energy(i, 0, 0) - exact(x)) / exact(x));
+    }
+    err.push_back(e);
+  }
+  const double order = std::log2(err[1] / err[2]);
+  INFO("max relative errors " << err[0] << " " << err[1] << " " << err[2] << ", order " << order);
+  CHECK(err[2] < 0.02);
+  CHECK_THAT(order, WithinAbs(1.0, 0.15));
+}
