@@ -80,21 +80,31 @@ TEST_CASE("Log-law wall function: y*_lam solves y = ln(E y)/kappa and tau_w repr
     CHECK_THAT(v.production, WithinRel(ut * ut * ut / (0.41 * y), 1e-12));
     CHECK_THAT(v.dissipation, WithinRel(ut * ut * ut / (0.41 * y), 1e-12));
   }
-  // In the sublayer the standard form is laminar; the scalable one stays on the log law at y*_lam.
+  // In the sublayer the standard form is laminar; the scalable one (Grotjans & Menter 1998)
+  // evaluates the log law at y*_lam: tau_w / rho = kappa u_k U / ln(E y*_lam) = u_k U / y*_lam.
   const auto lam = wf.evaluate(1e-6, 1e-4, 1e-6, 0.1);
   CHECK(lam.y_star < yl);
   CHECK(lam.wall_viscosity == 0.0);
   CHECK_THAT(lam.shear_stress, WithinRel(1e-6 * 0.1 / 1e-4, 1e-12));
   const LogLawWallFunction sc(0.09, 0.41, 5.2, WallFunctionKind::scalable);
   const auto s = sc.evaluate(1e-6, 1e-4, 1e-6, 0.1);
-  CHECK_THAT(s.shear_stress,
-             WithinRel(1e-6 * 0.1 / 1e-4 * 0.41 * yl / std::log(sc.roughness_parameter() * yl), 1e-12));
+  const double uk = std::pow(0.09, 0.25) * 1e-3;
+  CHECK_THAT(s.shear_stress, WithinRel(uk * 0.1 / yl, 1e-12));
+  CHECK(s.shear_stress < lam.shear_stress);
+  CHECK(1e-6 + s.wall_viscosity > 0.0);
+  // Above y*_lam both variants are the same function.
+  for (double yp : {30.0, 100.0}) {
+    const double y = yp * nu / ut, up = ut * (std::log(yp) / 0.41 + 5.2), k = ut * ut / std::sqrt(0.09);
+    CHECK_THAT(sc.evaluate(k, y, nu, up).shear_stress,
+               WithinRel(wf.evaluate(k, y, nu, up).shear_stress, 1e-14));
+  }
 }
 
 TEST_CASE("k-epsilon: homogeneous decay matches the exact solution at first order in dt",
           "[cfd][turbulence]") {
   // No mean flow: dk/dt = -eps, deps/dt = -C2 eps^2 / k, exactly
-  // k(t) = k0 (1 + (C2 - 1) eps0 t / k0)^(-1/(C2 - 1)) (Pope 2000, eq. 10.34 with C2).
+  // k(t) = k0 (1 + (C2 - 1) eps0 t / k0)^(-1/(C2 - 1)) (Pope 2000, section 10.4: the decay of homogeneous
+  // turbulence).
   const double k0 = 1e-2, e0 = 1e-2, c2 = 1.92, t_end = 2.0;
   auto exact = [&](double t) { return k0 * std::pow(1.0 + (c2 - 1.0) * e0 * t / k0, -1.0 / (c2 - 1.0)); };
   std::vector<double> err;
@@ -134,7 +144,7 @@ double max_dns_error(const TurbulentChannelResult& r, const DnsProfile& dns) {
 
 }  // namespace
 
-TEST_CASE("k-epsilon channel at Re_tau 590 (3D, periodic x and z): u_tau and u+(y+) within 5 % of the DNS",
+TEST_CASE("k-epsilon channel at Re_tau 590 (3D, periodic x and z): u_tau and u+(y+) within 3 % of the DNS",
           "[cfd][turbulence][channel]") {
   // Reference: Moser, Kim & Mansour (1999), chan590.means (Re_tau = 587.19). Driven at the DNS
   // bulk velocity U_b+ (trapezoid over the DNS profile), so the DNS friction velocity is 1.
@@ -152,18 +162,20 @@ TEST_CASE("k-epsilon channel at Re_tau 590 (3D, periodic x and z): u_tau and u+(
       "Re_tau 590, 4 x 20 x 4: u_tau = %.5f (DNS 1, Dean %.5f), wall-function u_tau %.5f, y1+ %.2f, %ld "
       "steps\n",
       r.friction_velocity, dean, r.wall_friction_velocity, r.first_cell_y_plus, r.steps);
-  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+  // 3 %: the model-form error expected of standard k-epsilon with log-law wall functions
+  // (docs/cfd.md, "Tolerances"); the issue asks 5 %. Dean: 5 %, the DNS itself is 2.1 % from it.
+  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.03));
   CHECK_THAT(r.friction_velocity, WithinRel(dean, 0.05));
   // The steady momentum balance: the wall function's shear equals the drive.
   CHECK_THAT(r.wall_friction_velocity, WithinRel(r.friction_velocity, 1e-6));
-  CHECK(max_dns_error(r, dns) < 0.05);
+  CHECK(max_dns_error(r, dns) < 0.03);
   // The log law (kappa 0.41, B 5.2) in the log layer, 30 <= y+ <= 0.3 Re_tau.
   for (std::size_t i = 0; i < r.y_plus.size(); ++i)
     if (r.y_plus[i] >= 29.0 && r.y_plus[i] <= 0.3 * 587.19)
-      CHECK_THAT(r.u_plus[i], WithinRel(log_law_velocity(r.y_plus[i]), 0.05));
+      CHECK_THAT(r.u_plus[i], WithinRel(log_law_velocity(r.y_plus[i]), 0.03));
 }
 
-TEST_CASE("k-epsilon channel at Re_tau 395: u_tau and u+(y+) within 5 % of the DNS",
+TEST_CASE("k-epsilon channel at Re_tau 395: u_tau and u+(y+) within 3 % of the DNS",
           "[cfd][turbulence][channel]") {
   // Reference: MKM (1999) chan395.means (Re_tau = 392.24).
   const DnsProfile dns = read_dns("chan395_means.csv");
@@ -177,16 +189,17 @@ TEST_CASE("k-epsilon channel at Re_tau 395: u_tau and u+(y+) within 5 % of the D
   const double dean = dean_friction_velocity(c.bulk_velocity, 1.0, 1.0 / c.friction_reynolds);
   std::printf("Re_tau 395, 3 x 12 x 3: u_tau = %.5f (DNS 1, Dean %.5f), y1+ %.2f\n", r.friction_velocity,
               dean, r.first_cell_y_plus);
-  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+  CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.03));
   CHECK_THAT(r.friction_velocity, WithinRel(dean, 0.05));
-  CHECK(max_dns_error(r, dns) < 0.05);
+  CHECK(max_dns_error(r, dns) < 0.03);
 }
 
 TEST_CASE("k-epsilon channel: u_tau under grid refinement with the first cell in the log layer",
           "[cfd][turbulence][channel]") {
-  // y1+ = 58, 42, 29: the standard wall function's range. u_tau must stay within 5 % of the DNS
-  // and move by less than 0.5 % between the grids (finer grids with y1+ < 30 leave the log law:
-  // docs/validation.md lists them).
+  // y1+ = 58, 42, 29: the standard wall function's range. u_tau must stay within 3 % of the DNS
+  // and move by less than 0.5 % between the grids. There is no formal order to measure: with a
+  // wall function the first cell's y+ changes with the grid and its effect dominates (finer
+  // grids with y1+ < 30: the scalable test below and docs/cfd.md).
   TurbulentChannelCase c;
   c.friction_reynolds = 587.19;
   c.bulk_velocity = read_dns("chan590_means.csv").bulk(587.19);
@@ -198,11 +211,44 @@ TEST_CASE("k-epsilon channel: u_tau under grid refinement with the first cell in
     REQUIRE(r.steady);
     std::printf("Re_tau 590, %ld cells across (y1+ %.1f): u_tau = %.5f\n", static_cast<long>(n),
                 r.first_cell_y_plus, r.friction_velocity);
-    CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.05));
+    CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.03));
     ut.push_back(r.friction_velocity);
   }
   const auto [lo, hi] = std::minmax_element(ut.begin(), ut.end());
   CHECK((*hi - *lo) / *lo < 5e-3);
+}
+
+TEST_CASE("k-epsilon channel, scalable wall function: u_tau grid-independent down to y1+ 5",
+          "[cfd][turbulence][channel]") {
+  // Grotjans & Menter (1998): the first cell below y*_lam is treated as if at y*_lam, so u_tau
+  // and the outer profile (y+ >= 30) stay on the coarse-grid solution as the grid is refined to
+  // y1+ = 29, 9.6, 4.8 (the standard function switches to the laminar shear there and moves
+  // u_tau by +3.6 % at y1+ 10: docs/cfd.md). Cells below y+ 30 are not checked: a wall
+  // function does not resolve the buffer layer.
+  const DnsProfile dns = read_dns("chan590_means.csv");
+  TurbulentChannelCase c;
+  c.friction_reynolds = 587.19;
+  c.bulk_velocity = dns.bulk(587.19);
+  c.cells_along = 1;
+  c.closure.wall_function = WallFunctionKind::scalable;
+  std::vector<double> ut;
+  for (Index n : {20, 60, 120}) {
+    c.cells_across = n;
+    const auto r = run_turbulent_channel(c);
+    REQUIRE(r.steady);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < r.y_plus.size(); ++i)
+      if (r.y_plus[i] >= 30.0)
+        worst = std::max(worst, std::abs(r.u_plus[i] - dns.at(r.y_plus[i])) / dns.at(r.y_plus[i]));
+    std::printf(
+        "Re_tau 590 scalable, %ld cells across (y1+ %.1f): u_tau = %.5f, max u+ error (y+ >= 30) %.2f %%\n",
+        static_cast<long>(n), r.first_cell_y_plus, r.friction_velocity, 100.0 * worst);
+    CHECK_THAT(r.friction_velocity, WithinRel(1.0, 0.03));
+    CHECK(worst < 0.05);
+    ut.push_back(r.friction_velocity);
+  }
+  const auto [lo, hi] = std::minmax_element(ut.begin(), ut.end());
+  CHECK((*hi - *lo) / *lo < 0.015);
 }
 
 TEST_CASE("k-epsilon channel: walls as solid cells give the box-wall solution",

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Fully developed turbulent channel flow with the k-epsilon closure: the verification case of
-/// the turbulence policy (tests/cfd/turbulence.test.cpp, bench/cfd_turbulence.bench.cpp), with
+/// the turbulence policy (tests/cfd/turbulence.test.cpp), with
 /// the two closed-form references it is compared with.
 ///
 ///   - The log law u+ = ln(y+) / kappa + B, kappa = 0.41, B = 5.2 (the dissertation's constants,
@@ -9,7 +9,7 @@
 ///   - Dean's (1978) skin-friction correlation for fully developed channel flow,
 ///     C_f = tau_w / (rho U_b^2 / 2) = 0.073 Re_m^(-1/4),  Re_m = 2 h U_b / nu,
 ///     valid for 6000 < Re_m < 6e5 (R. B. Dean, J. Fluids Eng. 100 (1978) 215-223; quoted by
-///     Pope 2000, eq. 7.63).
+///     Pope 2000, section 7.1).
 ///
 /// The channel: walls normal to y at y = 0 and 2h, periodic along x and z, a few cells in x and z
 /// (the RANS solution is uniform there), driven by FlowRateControl at a bulk velocity U_b; the

@@ -18,11 +18,16 @@
 /// equilibrium value, P = eps in the log layer).
 ///
 /// Variants (WallFunctionKind): `standard` is the above (y*_lam switches only the shear stress,
-/// as in OpenFOAM's standard functions); `scalable` (Grotjans & Menter 1998) evaluates all three
-/// with y* replaced by max(y*, y*_lam), which keeps the wall shear of a first cell inside the
-/// sublayer on the log law instead of the laminar one (for grids refined towards the wall).
+/// as in OpenFOAM's standard functions); `scalable` (Grotjans & Menter 1998) uses
+/// y~* = max(y*, y*_lam) in the log law, tau_w / rho = kappa u_k U_P / ln(E y~*), and the wall
+/// distance y_P y~* / y* in G_P and eps_P: a first cell inside the sublayer is treated as if it
+/// sat at its edge (the wall is moved out), so u_tau stays on the log-law value when the grid
+/// is refined towards the wall (measured: docs/cfd.md). nu_t,w is then negative below y*_lam
+/// (nu + nu_t,w = nu y* / y*_lam > 0). Neither variant resolves the sublayer: the velocity of
+/// cells below y+ 30 is not the DNS's (a low-Re model would be needed for that).
 ///
-/// Validity: first cell centre in the log layer, y+ of about 30 to 300 (standard), smooth walls,
+/// Validity: first cell centre in the log layer, y+ of about 30 to 300 (standard; scalable: any
+/// y+ for u_tau and the outer profile, the log layer for the near-wall cells), smooth walls,
 /// equilibrium boundary layers. Constants: kappa = 0.41, B = 5.2, the dissertation's (6.2)-(6.3).
 /// Units: lengths [m], velocities [m/s], nu [m^2/s], k [m^2/s^2], epsilon [m^2/s^3].
 
@@ -93,8 +98,12 @@ class LogLawWallFunction {
     v.y_star = y_star;
     const bool scalable = kind_ == WallFunctionKind::scalable;
     const double ys = scalable ? std::max(y_star, y_lam_) : y_star;
-    if (ys > y_lam_) {
-      v.wall_viscosity = nu * (kappa_ * ys / std::log(e_ * ys) - 1.0);
+    if (scalable) {
+      // tau_w / rho = kappa u_k U_P / ln(E max(y*, y*_lam)): below y*_lam this is less than the
+      // laminar nu U_P / y_P, so nu_t,w < 0 there (nu + nu_t,w = nu y* / y*_lam stays > 0).
+      v.wall_viscosity = nu * (kappa_ * y_star / std::log(e_ * ys) - 1.0);
+    } else if (y_star > y_lam_) {
+      v.wall_viscosity = nu * (kappa_ * y_star / std::log(e_ * y_star) - 1.0);
     }
     v.shear_stress = (nu + v.wall_viscosity) * u_t / y;
     // Scalable: the production and dissipation see the wall at the distance where y* = ys.
