@@ -319,3 +319,86 @@ TEST_CASE("k-epsilon: uniform inflow (3.11) decays downstream as homogeneous tur
   CHECK(err[2] < 0.02);
   CHECK_THAT(order, WithinAbs(1.0, 0.15));
 }
+
+TEST_CASE("k-epsilon slot with Inflow and Outflow faces keeps the fully developed channel solution",
+          "[cfd][turbulence][channel]") {
+  // The branched slot's set-up (walls in y, Inflow x_low, Outflow x_high, one periodic cell in z)
+  // fed with the periodic channel's steady u, k and eps (Re_tau 395, 12 cells across, y1+ 32):
+  // an x-invariant state is a steady solution of the open problem too, so after two
+  // flow-throughs the outlet column must carry the inflow profile and the pressure must fall
+  // at the periodic run's driving gradient. Tolerances: the reference's own steadiness (u_tau
+  // changes by < 1e-6 per h/u_tau) and the momentum solver's 1e-10.
+  TurbulentChannelCase c;
+  c.friction_reynolds = 392.24;
+  c.bulk_velocity = read_dns("chan395_means.csv").bulk(392.24);
+  c.cells_across = 12;
+  c.cells_along = 1;
+  const auto ref = run_turbulent_channel(c);
+  REQUIRE(ref.steady);
+  const double nu = 1.0 / c.friction_reynolds, ut = ref.friction_velocity, hy = 2.0 / 12.0;
+  const Index half = 6;
+  auto cell_of = [&](double y) {
+    const Index j = std::clamp<Index>(static_cast<Index>(std::floor(y / hy)), 0, 11);
+    return static_cast<std::size_t>(j < half ? j : 11 - j);
+  };
+  auto u_at = [&](double y) { return ref.u_plus[cell_of(y)] * ut; };
+  auto ke_at = [&](double y) {
+    const std::size_t j = cell_of(y);
+    return KEpsilonValue{ref.k_plus[j] * ut * ut, ref.epsilon_plus[j] * ut * ut * ut * ut / nu};
+  };
+  const Index nx = 24;
+  const double length = 12.0;
+  const MacGrid grid({nx, 12, 1}, Vec3(length, 2.0, 0.5));
+  BoxBoundary bc;
+  bc.set_axis(1, NoSlipWall{});
+  bc.set(Face::x_low, Inflow{[&](const Vec3& x, double) { return Vec3(u_at(x[1]), 0.0, 0.0); }})
+      .set(Face::x_high, Outflow{});
+  KEpsilon::Params kp;
+  kp.inflow = [&](const Vec3& x) { return ke_at(x[1]); };
+  FlowParams fp;
+  fp.density = 1.0;
+  fp.max_time_step = 0.05;
+  fp.momentum_tolerance = 1e-10;
+  IncompressibleFlow<rheology::Newtonian, KEpsilon> flow(grid, bc, rheology::Newtonian({nu}), fp, SolidMask{},
+                                                         KEpsilon(kp));
+  flow.set_velocity([&](const Vec3& x) { return Vec3(u_at(x[1]), 0.0, 0.0); });
+  flow.turbulence().set_state([&](const Vec3& x) { return ke_at(x[1]); });
+  flow.advance_to(2.0 * length / c.bulk_velocity);
+  double du = 0.0, dk = 0.0;
+  for (Index j = 0; j < 12; ++j) {
+    const double y = grid.cell_centre(0, j, 0)[1];
+    du = std::max(du, std::abs(flow.cell_velocity(nx - 1, j, 0)[0] - u_at(y)) / u_at(y));
+    dk = std::max(dk, std::abs(flow.turbulence().kinetic_energy(nx - 1, j, 0) - ke_at(y).k) / ke_at(y).k);
+  }
+  // -dp/dx between two interior columns, averaged over the height.
+  double dp = 0.0;
+  const Index i0 = 4, i1 = nx - 5;
+  for (Index j = 0; j < 12; ++j) dp += (flow.pressure()(i0, j, 0) - flow.pressure()(i1, j, 0)) / 12.0;
+  const double g = dp / (grid.cell_centre(i1, 0, 0)[0] - grid.cell_centre(i0, 0, 0)[0]);
+  std::printf("open slot, Re_tau 395: outlet u max rel. change %.2e, k %.2e; -dp/dx %.6f vs periodic %.6f\n",
+              du, dk, g, ut * ut);
+  CHECK(du < 1e-4);
+  CHECK(dk < 1e-4);
+  CHECK_THAT(g, WithinRel(ut * ut, 1e-4));
+}
+
+TEST_CASE("k-epsilon with a power-law fluid of n = 1 reproduces the Newtonian channel",
+          "[cfd][turbulence][channel]") {
+  // The closure reads the fluid policy's viscosity at the local shear rate; n = 1 must give
+  // the Newtonian run (same steps) to the solver tolerances.
+  TurbulentChannelCase c;
+  c.friction_reynolds = 392.24;
+  c.bulk_velocity = 17.545;
+  c.cells_across = 12;
+  c.cells_along = 1;
+  c.end_time = 30.0;
+  c.steady_tolerance = 0.0;
+  const auto newtonian = run_turbulent_channel(c);
+  rheology::PowerLaw::Params pp;
+  pp.consistency = 1.0 / c.friction_reynolds;
+  pp.flow_index = 1.0;
+  const auto power = run_turbulent_channel<rheology::PowerLaw>(c, rheology::PowerLaw(pp));
+  CHECK_THAT(power.friction_velocity, WithinRel(newtonian.friction_velocity, 1e-9));
+  for (std::size_t i = 0; i < newtonian.u_plus.size(); ++i)
+    CHECK_THAT(power.u_plus[i], WithinRel(newtonian.u_plus[i], 1e-9));
+}

@@ -81,10 +81,11 @@ struct TurbulentChannelResult {
   double first_cell_y_plus = 0.0;       ///< y+ of the first cell centre with the measured u_tau
   double end_time = 0.0;                ///< time reached [h/u_tau]
   long steps = 0;
-  bool steady = false;         ///< u_tau changed by less than steady_tolerance over 1 h/u_tau
-  std::vector<double> y_plus;  ///< cell centres of the lower half, wall units (measured u_tau)
-  std::vector<double> u_plus;  ///< U / u_tau there
-  std::vector<double> k_plus;  ///< k / u_tau^2 there
+  bool steady = false;               ///< u_tau changed by less than steady_tolerance over 1 h/u_tau
+  std::vector<double> y_plus;        ///< cell centres of the lower half, wall units (measured u_tau)
+  std::vector<double> u_plus;        ///< U / u_tau there
+  std::vector<double> k_plus;        ///< k / u_tau^2 there
+  std::vector<double> epsilon_plus;  ///< epsilon nu / u_tau^4 there
 };
 
 /// Run the periodic channel to a steady state (or c.end_time) and return u_tau and u+(y+).
@@ -138,7 +139,9 @@ TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std:
   });
   TurbulentChannelResult r;
   double last_check = 0.0, last_u_tau = 0.0;
-  while (flow.time() < c.end_time) {
+  // advance_to stops within a relative 1e-14 of its target: the same slack here, or the loop
+  // would call it forever a rounding error short of end_time.
+  while (flow.time() < c.end_time * (1.0 - 1e-12)) {
     flow.advance_to(std::min(c.end_time, flow.time() + 1.0));
     const double g = flow.driving_pressure_gradient()[0];
     const double u_tau = std::sqrt(std::max(g, 0.0) * h / rho);
@@ -167,6 +170,7 @@ TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std:
     r.y_plus.push_back(y * ut / nu);
     r.u_plus.push_back(flow.cell_velocity(0, j, 0)[0] / ut);
     r.k_plus.push_back(flow.turbulence().kinetic_energy(0, j, 0) / (ut * ut));
+    r.epsilon_plus.push_back(flow.turbulence().dissipation(0, j, 0) * nu / (ut * ut * ut * ut));
   }
   return r;
 }

@@ -154,7 +154,7 @@ class KEpsilon {
       wall_production_[w.q] += v.production / w.per_cell;
       wall_dissipation_[w.q] += v.dissipation / w.per_cell;
     }
-    edges(L);
+    edges(L, s.ghosts.boundary());
   }
 
   /// Advance k and eps by dt [s] (turbulence.hpp: after the step's viscosity is fixed).
@@ -325,8 +325,13 @@ class KEpsilon {
     for (const auto& w : walls_) eps_[w.q] = wall_dissipation_[w.q];
   }
 
-  // Edge values: mean of the fluid cells, the wall viscosity on edges lying on a wall.
-  void edges(const FaceLayout& L) {
+  // Edge values: mean of the fluid cells, the wall viscosity on edges lying on a wall. An edge
+  // on an open box face (Inflow, Outflow, ConstantPressure) takes the mean of its fluid cells:
+  // the flow continues across it.
+  void edges(const FaceLayout& L, const BoxBoundary& bc) {
+    auto open_face = [&](int axis, int side) {
+      return std::holds_alternative<Inflow>(bc.at(axis, side)) || L.open(axis, side);
+    };
     const std::array<Index, 3> n{L.n(0), L.n(1), L.n(2)};
     auto wrap_index = [&](int axis, Index i, bool& inside) {
       if (L.periodic(axis)) {
@@ -350,6 +355,7 @@ class KEpsilon {
             // Cells (da, db) in {0, 1}^2: index idx - 1 + d along a and b.
             std::array<Index, 4> cq{};
             std::array<bool, 4> fl{};
+            bool across_open = false;
             for (int da = 0; da < 2; ++da)
               for (int db = 0; db < 2; ++db) {
                 std::array<Index, 3> c = idx;
@@ -362,11 +368,21 @@ class KEpsilon {
                   fl[m] = !L.is_solid(cq[m]);
                 } else {
                   fl[m] = false;
+                  if (!ina) across_open = across_open || open_face(a, c[a] < 0 ? 0 : 1);
+                  if (!inb) across_open = across_open || open_face(b, c[b] < 0 ? 0 : 1);
                 }
               }
             double v = 0.0;
             // m = 2 da + db: the pairs (0,2) and (1,3) differ in a, (0,1) and (2,3) in b.
-            if (fl[0] && fl[1] && fl[2] && fl[3]) {
+            if (across_open) {
+              int count = 0;
+              for (int m = 0; m < 4; ++m)
+                if (fl[m]) {
+                  v += mut_cell_[cq[m]];
+                  ++count;
+                }
+              v = count > 0 ? v / count : 0.0;
+            } else if (fl[0] && fl[1] && fl[2] && fl[3]) {
               v = 0.25 * (mut_cell_[cq[0]] + mut_cell_[cq[1]] + mut_cell_[cq[2]] + mut_cell_[cq[3]]);
             } else if (fl[1] && fl[3] && !fl[0] && !fl[2]) {  // wall normal to b below (db = 0 missing)
               v = 0.5 * (mut_wall_[b][cq[1]] + mut_wall_[b][cq[3]]);
