@@ -52,6 +52,7 @@
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/turbulence.hpp"
+#include "proppant/cfd/turbulence/detail/edge_viscosity.hpp"
 #include "proppant/cfd/turbulence/scalar_transport.hpp"
 #include "proppant/cfd/turbulence/wall_functions.hpp"
 #include "proppant/core/error.hpp"
@@ -154,7 +155,7 @@ class KEpsilon {
       wall_production_[w.q] += v.production / w.per_cell;
       wall_dissipation_[w.q] += v.dissipation / w.per_cell;
     }
-    edges(L, s.ghosts.boundary());
+    detail::edge_eddy_viscosity(L, s.ghosts.boundary(), mut_cell_, mut_wall_, mut_edge_);
   }
 
   /// Advance k and eps by dt [s] (turbulence.hpp: after the step's viscosity is fixed).
@@ -323,87 +324,6 @@ class KEpsilon {
     for (const auto& w : walls_)
       wall_dissipation_[w.q] += wall_.evaluate(k_[w.q], w.distance, w.nu, w.speed).dissipation / w.per_cell;
     for (const auto& w : walls_) eps_[w.q] = wall_dissipation_[w.q];
-  }
-
-  // Edge values: mean of the fluid cells, the wall viscosity on edges lying on a wall. An edge
-  // on an open box face (Inflow, Outflow, ConstantPressure) takes the mean of its fluid cells:
-  // the flow continues across it.
-  void edges(const FaceLayout& L, const BoxBoundary& bc) {
-    auto open_face = [&](int axis, int side) {
-      return std::holds_alternative<Inflow>(bc.at(axis, side)) || L.open(axis, side);
-    };
-    const std::array<Index, 3> n{L.n(0), L.n(1), L.n(2)};
-    auto wrap_index = [&](int axis, Index i, bool& inside) {
-      if (L.periodic(axis)) {
-        inside = true;
-        return (i % n[axis] + n[axis]) % n[axis];
-      }
-      inside = i >= 0 && i < n[axis];
-      return i;
-    };
-    for (int p = 0; p < 3; ++p) {
-      const int a = p == 0 ? 1 : 0;
-      const int b = p == 2 ? 1 : 2;
-      std::array<Index, 3> hi{n[0], n[1], n[2]};
-      hi[a] += L.trivial(a) ? 0 : 1;
-      hi[b] += L.trivial(b) ? 0 : 1;
-      Field3<double>& out = mut_edge_[p];
-      for (Index kk = 0; kk < hi[2]; ++kk)
-        for (Index j = 0; j < hi[1]; ++j)
-          for (Index i = 0; i < hi[0]; ++i) {
-            const std::array<Index, 3> idx{i, j, kk};
-            // Cells (da, db) in {0, 1}^2: index idx - 1 + d along a and b.
-            std::array<Index, 4> cq{};
-            std::array<bool, 4> fl{};
-            bool across_open = false;
-            for (int da = 0; da < 2; ++da)
-              for (int db = 0; db < 2; ++db) {
-                std::array<Index, 3> c = idx;
-                bool ina = true, inb = true;
-                c[a] = wrap_index(a, idx[a] - 1 + da, ina);
-                c[b] = wrap_index(b, idx[b] - 1 + db, inb);
-                const int m = 2 * da + db;
-                if (ina && inb) {
-                  cq[m] = L.linear(c[0], c[1], c[2]);
-                  fl[m] = !L.is_solid(cq[m]);
-                } else {
-                  fl[m] = false;
-                  if (!ina) across_open = across_open || open_face(a, c[a] < 0 ? 0 : 1);
-                  if (!inb) across_open = across_open || open_face(b, c[b] < 0 ? 0 : 1);
-                }
-              }
-            double v = 0.0;
-            // m = 2 da + db: the pairs (0,2) and (1,3) differ in a, (0,1) and (2,3) in b.
-            if (across_open) {
-              int count = 0;
-              for (int m = 0; m < 4; ++m)
-                if (fl[m]) {
-                  v += mut_cell_[cq[m]];
-                  ++count;
-                }
-              v = count > 0 ? v / count : 0.0;
-            } else if (fl[0] && fl[1] && fl[2] && fl[3]) {
-              v = 0.25 * (mut_cell_[cq[0]] + mut_cell_[cq[1]] + mut_cell_[cq[2]] + mut_cell_[cq[3]]);
-            } else if (fl[1] && fl[3] && !fl[0] && !fl[2]) {  // wall normal to b below (db = 0 missing)
-              v = 0.5 * (mut_wall_[b][cq[1]] + mut_wall_[b][cq[3]]);
-            } else if (fl[0] && fl[2] && !fl[1] && !fl[3]) {  // wall normal to b above
-              v = 0.5 * (mut_wall_[b][cq[0]] + mut_wall_[b][cq[2]]);
-            } else if (fl[2] && fl[3] && !fl[0] && !fl[1]) {  // wall normal to a below
-              v = 0.5 * (mut_wall_[a][cq[2]] + mut_wall_[a][cq[3]]);
-            } else if (fl[0] && fl[1] && !fl[2] && !fl[3]) {  // wall normal to a above
-              v = 0.5 * (mut_wall_[a][cq[0]] + mut_wall_[a][cq[1]]);
-            } else {
-              int count = 0;
-              for (int m = 0; m < 4; ++m)
-                if (fl[m]) {
-                  v += mut_cell_[cq[m]];
-                  ++count;
-                }
-              v = count > 0 ? v / count : 0.0;
-            }
-            out[L.linear(i, j, kk)] = v;
-          }
-    }
   }
 
   void wrap(const TurbulenceFlowState& s, Field3<double>& f) const {
