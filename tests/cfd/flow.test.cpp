@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "proppant/cfd.hpp"
+#include "proppant/core/rng.hpp"
 #include "proppant/correlations/slot_flow.hpp"
 #include "proppant/rheology.hpp"
 
@@ -59,6 +60,55 @@ TEST_CASE("Newtonian plane Poiseuille flow matches the parabola (3.1, n = 1) to 
   CHECK_THAT(err, Catch::Matchers::WithinRel(1.0 / (32.0 * 32.0), 0.02));
   CHECK_THAT(flow.bulk_velocity(0), Catch::Matchers::WithinRel(mean, 2e-3));
   CHECK(flow.relative_divergence() <= 1e-10);
+}
+
+TEST_CASE("A power-law (n = 0.2) slot on a 3D grid with the adaptive step reaches profile (3.1) within 0.5 %",
+          "[cfd][poiseuille][power-law][adaptive]") {
+  // Issue 9, defect 2: with K = 0.1, n = 0.2 the viscosity-jump limit of the explicit transposed
+  // stress gave stable_time_step() = 2e-9 s on this slot where the Courant limit is 3.4e-3 s.
+  // The viscous term is now split so that it sets no limit (viscosity_field.hpp): the step is the
+  // Courant limit (cfl = 0.5) and the run settles. Reference: (3.1) with u_max from (3.10)
+  // (correlations/slot_flow.hpp); at 64 cells the steady discretisation error is 0.33 % of u_max
+  // (the 1D test below), so 0.5 % is the issue's target with that margin. The slot of the
+  // dissertation (W = 1 mm, <u> = 0.125 m/s, water density), 4 x 64 x 4 cells, x and z periodic.
+  const double width = 1e-3, mean = 0.125, n = 0.2;
+  const MacGrid grid({4, 64, 4}, Vec3(4e-3, width, 4e-3));
+  FlowParams p;
+  p.density = 1000.0;
+  IncompressibleFlow flow(grid, periodic_slot(), rheology::PowerLaw({0.1, n, 1e-3}), p);
+  flow.set_drive(FlowRateControl{0, mean});
+  for (int s = 0; s < 300; ++s) flow.step();
+  const double umax = correlations::slot_max_over_mean_velocity(n) * mean;
+  double err = 0.0;
+  for (Index k = 0; k < 4; ++k)
+    for (Index j = 0; j < 64; ++j)
+      for (Index i = 0; i < 4; ++i) {
+        const double y = grid.cell_centre(i, j, k)[1];
+        err = std::max(err,
+                       std::abs(flow.velocity(0)(i, j, k) - correlations::slot_velocity(y, width, umax, n)));
+      }
+  INFO("t = " << flow.time() << " s after 300 steps, dt = " << flow.last_step().time_step
+              << " s, error / u_max = " << err / umax);
+  CHECK(err / umax <= 0.005);
+  CHECK_THAT(flow.last_step().courant, Catch::Matchers::WithinRel(0.5, 1e-6));  // the Courant limit
+  CHECK(flow.relative_divergence() <= 1e-10);
+}
+
+TEST_CASE("The adaptive step of a power-law slot ignores a one-cell periodic axis",
+          "[cfd][power-law][adaptive]") {
+  // Issue 9, defect 2: a trivial axis (one periodic cell) was counted in the viscous limit. On the
+  // 4 x 64 x 1 slot the step must be the Courant limit of the x velocity alone, however thin z.
+  const double width = 1e-3, mean = 0.125;
+  const MacGrid grid({4, 64, 1}, Vec3(4e-3, width, 1e-6));
+  FlowParams p;
+  p.density = 1000.0;
+  IncompressibleFlow flow(grid, periodic_slot(), rheology::PowerLaw({0.1, 0.2, 1e-3}), p);
+  flow.set_drive(FlowRateControl{0, mean});
+  for (int s = 0; s < 20; ++s) flow.step();
+  double umax = 0.0;
+  for (Index j = 0; j < 64; ++j)
+    for (Index i = 0; i < 4; ++i) umax = std::max(umax, std::abs(flow.velocity(0)(i, j, 0)));
+  CHECK_THAT(flow.stable_time_step(), Catch::Matchers::WithinRel(0.5 * 1e-3 / umax, 1e-9));
 }
 
 TEST_CASE("Power-law Poiseuille flow reproduces profile (3.1) and u_max/<u> (3.10) within 1 % at 64 cells",
@@ -215,6 +265,81 @@ TEST_CASE("Flow engine rejects bad input with messages naming component, paramet
   CHECK_THROWS_WITH(
       SolidMask(grid, [](const Vec3&) { return -1.0; }),
       "SolidMask: fluid cell count = 0 is outside [1, inf) (the signed distance leaves no fluid)");
+}
+
+TEST_CASE("A closed box whose boundary fluxes do not balance is rejected, naming the faces and the imbalance",
+          "[cfd][errors][porous]") {
+  // Issue 9, defect 3: with no open face the projection is a pure-Neumann problem and silently
+  // dropped a net inflow (a periodic slot with PorousWall{0.01} ended with relative divergence
+  // 6.3e-3 and no error).
+  const MacGrid grid({4, 8, 4}, Vec3(1, 1, 1));
+  BoxBoundary leaky;
+  leaky.set_axis(1, PorousWall{0.01});
+  CHECK_THROWS_MATCHES(
+      IncompressibleFlow(grid, leaky, rheology::Newtonian{}), InvalidParameter,
+      Catch::Matchers::Message(
+          "IncompressibleFlow: the boundary fluxes do not balance and no face is open (Outflow or "
+          "ConstantPressure): net inflow -0.02 m^3/s (inflow per face: y_low -0.01 y_high -0.01 "
+          "m^3/s); the projection would drop it. Balance the inflow, leak and wall velocities, or "
+          "open a face"));
+  // Balanced: the same through-flow prescribed on both x faces, or an outlet that can take it.
+  BoxBoundary through;
+  through.set_axis(0, Inflow{[](const Vec3& x, double) { return Vec3(x[1] * (1 - x[1]), 0, 0); }})
+      .set_axis(1, NoSlipWall{});
+  CHECK_NOTHROW(IncompressibleFlow(grid, through, rheology::Newtonian{}));
+  BoxBoundary open = leaky;
+  open.set_axis(0, Outflow{});
+  CHECK_NOTHROW(IncompressibleFlow(grid, open, rheology::Newtonian{}));
+}
+
+TEST_CASE("A momentum solve capped below the iterations it needs throws ConvergenceError",
+          "[cfd][errors][krylov]") {
+  // Issue 9, defect 5: the conjugate-gradient Crank-Nicolson solve accepted a residual up to 10x
+  // its tolerance without a word. One CG component (u; v is at rest, w along a trivial axis): the
+  // uncapped step needs N iterations, and every cap below N must throw.
+  const MacGrid grid({1, 32, 1}, Vec3(1, 1, 1));
+  FlowParams p;
+  p.density = 1.0;
+  p.direct_momentum_solve = false;
+  p.momentum_tolerance = 1e-8;
+  auto make = [&](int cap) {
+    FlowParams q = p;
+    q.momentum_max_iterations = cap;
+    IncompressibleFlow flow(grid, periodic_slot(), rheology::Newtonian({0.1}), q);
+    Rng rng(11);  // every mode of the 1D operator present: CG needs many iterations
+    flow.set_velocity([&](const Vec3&) { return Vec3(rng.uniform(-1, 1), 0, 0); });
+    return flow;
+  };
+  auto free_run = make(5000);
+  free_run.step(0.05);
+  const int needed = free_run.last_step().momentum_iterations;
+  REQUIRE(needed > 2);
+  for (int cap = 1; cap < needed; ++cap) {
+    auto capped = make(cap);
+    INFO("cap " << cap << " of " << needed << " needed iterations");
+    CHECK_THROWS_AS(capped.step(0.05), ConvergenceError);
+  }
+  auto exact_cap = make(needed);
+  CHECK_NOTHROW(exact_cap.step(0.05));
+}
+
+TEST_CASE("The direct Crank-Nicolson solves pass their residual check on a 3D box with walls and inflow",
+          "[cfd][fft][debug]") {
+  // Issue 9, defect 5: the PROPPANT_DEBUG_FFT block did not compile. It is now a run-time check
+  // (FlowParams::verify_direct_solves) that throws ConvergenceError when a direct solve leaves a
+  // residual above 1e-10; here every component is solved directly (walls on y, moving lid on z,
+  // x periodic) and the check must pass.
+  const MacGrid grid({8, 6, 5}, Vec3(1, 1, 1));
+  BoxBoundary bc;
+  bc.set_axis(1, NoSlipWall{}).set(Face::z_low, NoSlipWall{}).set(Face::z_high, MovingWall{Vec3(1, 0.5, 0)});
+  FlowParams p;
+  p.density = 1.0;
+  p.verify_direct_solves = true;
+  IncompressibleFlow flow(grid, bc, rheology::Newtonian({0.05}), p);
+  CHECK_NOTHROW([&] {
+    for (int s = 0; s < 10; ++s) flow.step();
+  }());
+  CHECK(flow.last_step().momentum_iterations == 0);  // all direct
 }
 
 TEST_CASE(

@@ -1,4 +1,4 @@
-// VTK output read back with a real VTK reader (Debian's python3-vtk9), when available.
+// VTK output read back with a real VTK reader (Debian's python3-vtk9, required).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -28,10 +28,10 @@ TEST_CASE("Flow fields written as VTK image data are read back by VTK's own XML 
   const Vec3 u_cell = flow.cell_velocity(2, 3, 1);
   const Index id = 2 + 6 * (3 + 5 * 1);
 
-  if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0) {
-    WARN("python3-vtk9 not available: VTK round trip not checked (file written to " << out << ")");
-    return;
-  }
+  // The reader is a required test dependency (README: apt-get install python3-vtk9): without it
+  // this test fails instead of passing unchecked (issue 9, defect 5).
+  INFO("python3-vtk9 is required for this test: apt-get install python3-vtk9 (file written to " << out << ")");
+  REQUIRE(std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") == 0);
   const std::filesystem::path script = std::filesystem::path(PROPPANT_TEST_OUTPUT_DIR) / "cfd_vtk_read.py";
   const std::filesystem::path result = std::filesystem::path(PROPPANT_TEST_OUTPUT_DIR) / "cfd_vtk_read.txt";
   {

@@ -248,3 +248,49 @@ TEST_CASE("The turbulent inflow follows the defect law (6.2) and carries the req
   s.flow_index = 0.5;
   CHECK_THROWS_AS(turbulent_slot_inflow(s, nu), InvalidParameter);
 }
+
+TEST_CASE("A 3D porous-wall channel (z periodic) keeps w = 0 to round-off and equals the 2D Berman run",
+          "[cfd][porous][berman][3d]") {
+  // Issue 9, defect 1: the boundary scratch of the direct Crank-Nicolson solves was shared by the
+  // three components and never cleared, so v's leak on the low wall was read as boundary data of
+  // w: max|w| = 0.145 on this 16 x 16 x 4 channel where w must vanish. Reference: the same
+  // channel in 2D (w dormant there), which the Berman test above checks against the analytical
+  // solution; the 3D run has no z variation, so it must equal the 2D run to round-off.
+  const double width = 1.0, half = 0.5, nu = 0.05, leak = 0.2, u0 = 1.0;
+  const double rew = leak * half / nu;
+  auto F = [&](double e) {
+    return 0.5 * (3 * e - e * e * e) + rew * (-std::pow(e, 7) + 3 * e * e * e - 2 * e) / 280.0;
+  };
+  auto dF = [&](double e) { return 1.5 * (1 - e * e) + rew * (-7 * std::pow(e, 6) + 9 * e * e - 2) / 280.0; };
+  auto make = [&](Index nz) {
+    const MacGrid grid({16, 16, nz}, Vec3(1.0, width, 0.25));
+    BoxBoundary bc;
+    bc.set(Face::x_low, Inflow{[&](const Vec3& x, double) {
+             const double e = (x[1] - half) / half;
+             return Vec3(u0 * dF(e), leak * F(e), 0.0);
+           }})
+        .set(Face::x_high, Outflow{})
+        .set_axis(1, PorousWall{leak});
+    FlowParams p;
+    p.density = 1.0;
+    p.max_time_step = 0.02;  // the same step sequence in 2D and 3D
+    return IncompressibleFlow(grid, bc, rheology::Newtonian({nu}), p);
+  };
+  auto flow2 = make(1), flow3 = make(4);
+  for (int s = 0; s < 300; ++s) {
+    flow2.step(0.02);
+    flow3.step(0.02);
+  }
+  double wmax = 0.0, du = 0.0, umax = 0.0;
+  for (Index k = 0; k < 4; ++k)
+    for (Index j = 0; j < 16; ++j)
+      for (Index i = 0; i < 16; ++i) {
+        wmax = std::max(wmax, std::abs(flow3.velocity(2)(i, j, k)));
+        du = std::max(du, std::abs(flow3.velocity(0)(i, j, k) - flow2.velocity(0)(i, j, 0)));
+        umax = std::max(umax, std::abs(flow2.velocity(0)(i, j, 0)));
+      }
+  INFO("max|w| = " << wmax << ", max|u_3D - u_2D| / max|u| = " << du / umax);
+  CHECK(wmax <= 1e-12);
+  CHECK(du / umax <= 1e-12);
+  CHECK(flow3.relative_divergence() <= 1e-10);
+}

@@ -127,6 +127,23 @@ class GhostFiller {
     }
   }
 
+  /// Zero the normal boundary-face planes of component c (index 0 and n_c along c, the other
+  /// axes over their stored range): the positions of c's fill that are interior for the other
+  /// components.
+  void clear_normal_faces(int c, Field3<double>& fld) const {
+    if (l_.periodic(c)) return;
+    const int b = (c + 1) % 3, d = (c + 2) % 3;
+    for (Index jb = -1; jb <= l_.n(b); ++jb)
+      for (Index jd = -1; jd <= l_.n(d); ++jd)
+        for (Index ic : {Index{0}, l_.n(c)}) {
+          std::array<Index, 3> idx{};
+          idx[b] = jb;
+          idx[d] = jd;
+          idx[c] = ic;
+          fld[l_.linear(idx[0], idx[1], idx[2])] = 0.0;
+        }
+  }
+
   /// All three components (the engine's velocity at time t).
   void velocity_all(VelocityField& u, double t, bool extrapolate_outflow = true) const {
     for (int c = 0; c < 3; ++c) velocity(c, u[c], t, false, extrapolate_outflow);

@@ -37,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <utility>
 #include <variant>
 
@@ -62,10 +63,9 @@ namespace proppant::cfd {
 
 /// Runtime parameters of the flow engine.
 struct FlowParams {
-  double density = 1000.0;       ///< rho [kg/m^3], > 0 (water)
-  double cfl = 0.5;              ///< target Courant number of the adaptive step, (0, cfl_limit]
-  double cfl_limit = 1.0;        ///< monitor: a step above this Courant number is unstable
-  double viscous_number = 0.25;  ///< limit on rho h^2 / (d eta) for the explicit transposed stress
+  double density = 1000.0;  ///< rho [kg/m^3], > 0 (water)
+  double cfl = 0.5;         ///< target Courant number of the adaptive step, (0, cfl_limit]
+  double cfl_limit = 1.0;   ///< monitor: a step above this Courant number is unstable
   double max_time_step = std::numeric_limits<double>::infinity();  ///< upper bound on dt [s]
   double momentum_tolerance = 1e-12;             ///< relative residual of the Crank-Nicolson solves
   int momentum_max_iterations = 5000;            ///< iteration cap of the Crank-Nicolson solves
@@ -75,6 +75,12 @@ struct FlowParams {
   /// Solve the Crank-Nicolson systems with the direct FFT solver where the conditions allow it
   /// (constant viscosity, no mask, no outflow face normal to the component); CG otherwise.
   bool direct_momentum_solve = true;
+  /// Implicit/explicit split of a shear-dependent viscosity (viscosity_field.hpp): local (2 D,
+  /// conjugate gradients, any contrast) or constant (2 max(eta) L, FFT; mild contrasts only).
+  ViscousSplitting viscous_splitting = ViscousSplitting::local;
+  /// Check the residual of every direct (FFT) Crank-Nicolson solve (a debugging aid; costs one
+  /// operator application per component and step).
+  bool verify_direct_solves = false;
 };
 
 /// Diagnostics of the last step.
@@ -107,10 +113,11 @@ class IncompressibleFlow {
         params_(validated(params)),
         mask_(std::move(mask)),
         layout_(grid_, bc_, mask_),
-        viscosity_(grid_, std::move(fluid), std::move(turbulence)),
+        viscosity_(grid_, std::move(fluid), std::move(turbulence), params_.viscous_splitting),
         projection_(grid_, bc_, layout_, params_.planning,
                     CgParams{params_.pressure_tolerance, params_.pressure_max_iterations}),
-        momentum_(grid_, layout_, constant_viscosity_ && !layout_.masked() && params_.direct_momentum_solve,
+        momentum_(grid_, layout_,
+                  viscosity_.implicit_is_constant() && !layout_.masked() && params_.direct_momentum_solve,
                   params_.planning, CgParams{params_.momentum_tolerance, params_.momentum_max_iterations}) {
     for (int c = 0; c < 3; ++c) {
       u_[c] = grid_.make_field();
@@ -122,6 +129,7 @@ class IncompressibleFlow {
     rhs_ = grid_.make_field();
     ghosts().pressure(p_, false);
     ghosts().velocity_all(u_, 0.0);
+    require_balanced_boundary_flux();
   }
 
   // ---- access -------------------------------------------------------------------------------
@@ -166,16 +174,12 @@ class IncompressibleFlow {
   }
 
   // ---- stepping -----------------------------------------------------------------------------
-  /// The adaptive step from the CFL and viscous limits [s].
+  /// The adaptive step from the Courant limit [s] (the viscous term is split so that it sets no
+  /// limit, whatever the viscosity contrast: viscosity_field.hpp).
   double stable_time_step() const {
     const double rate = advective_rate(layout_, bc_, drive_, u_);
     double dt = params_.max_time_step;
     if (rate > 0.0) dt = std::min(dt, params_.cfl / rate);
-    if (!constant_viscosity_ && viscosity_.range() > 0.0) {
-      double inv_h2 = 0.0;
-      for (int a = 0; a < 3; ++a) inv_h2 += 1.0 / (layout_.h(a) * layout_.h(a));
-      dt = std::min(dt, params_.viscous_number * params_.density / (viscosity_.range() * inv_h2));
-    }
     if (!std::isfinite(dt))
       throw InvalidParameter(
           "IncompressibleFlow: no finite stable time step (fluid at rest, constant viscosity); set "
@@ -217,7 +221,7 @@ class IncompressibleFlow {
 
     gh.velocity_all(u_, time_, false);  // keep the projected outlet velocities
     update_dormant();
-    // eta^{n+1/2} and the transposed stress at t^{n+1/2} (shear-dependent viscosity only).
+    // eta^{n+1/2} and the explicit viscous remainder at t^{n+1/2} (shear-dependent viscosity only).
     if constexpr (!constant_viscosity_)
       viscosity_.midstep(layout_, gh, u_, dt, dt_old_, has_old_, rho, dormant_);
 
@@ -239,8 +243,9 @@ class IncompressibleFlow {
       const Field3<double>& uc = u_[c];
       const Field3<double>& fc = force_[c];
       const Index sc = layout_.offset(c);
-      // rhs = u^n + dt [AB2(E) + T^{n+1/2} - grad p / rho + f / rho] + (1 - theta) dt / rho D(u^n)
-      const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.transposed_stress(c);
+      // rhs = u^n + dt [AB2(E) + (V - R)^{n+1/2} / rho - grad p / rho + f / rho] + (1 - theta) dt / rho
+      // R(u^n)
+      const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.explicit_part(c);
       layout_.for_active(c, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
         const double dn = viscosity_.diffusion(layout_, c, uc, q);
@@ -250,8 +255,8 @@ class IncompressibleFlow {
       });
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
       if (momentum_.direct(c)) {
-        momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.eta_const(),
-                               t_new, u_[c]);
+        momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.implicit_eta(),
+                               t_new, u_[c], params_.verify_direct_solves);
       } else {
         report_.momentum_iterations +=
             momentum_.solve_iterative(layout_, gh, viscosity_, c, rhs, theta * dt / rho, t_new, u_[c]);
@@ -331,7 +336,6 @@ class IncompressibleFlow {
     require_positive("IncompressibleFlow", "density", p.density);
     require_positive("IncompressibleFlow", "cfl_limit", p.cfl_limit);
     require_in_range("IncompressibleFlow", "cfl", p.cfl, 0.0, p.cfl_limit, Bound::open);
-    require_positive("IncompressibleFlow", "viscous_number", p.viscous_number);
     if (!(p.max_time_step > 0.0))
       throw_invalid("IncompressibleFlow", "max_time_step", p.max_time_step, "(0, inf]");
     require_positive("IncompressibleFlow", "momentum_tolerance", p.momentum_tolerance);
@@ -340,6 +344,50 @@ class IncompressibleFlow {
   }
 
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
+
+  // Without an open face the projection is a pure-Neumann problem that can only remove a
+  // solenoidal part: a net boundary inflow would be dropped silently. Refuse it (boundary values
+  // at t = 0; a time-dependent Inflow must keep its flux balanced itself).
+  void require_balanced_boundary_flux() const {
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < 2; ++s)
+        if (layout_.open(a, s)) return;
+    std::array<double, 6> flux{};  // inflow through each face [m^3/s]
+    double total = 0.0, scale = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      if (layout_.periodic(a)) continue;
+      const int b = (a + 1) % 3, d = (a + 2) % 3;
+      const double area = layout_.h(b) * layout_.h(d);
+      for (int s = 0; s < 2; ++s) {
+        double q_face = 0.0;
+        for (Index jb = 0; jb < layout_.n(b); ++jb)
+          for (Index jd = 0; jd < layout_.n(d); ++jd) {
+            std::array<Index, 3> idx{};
+            idx[b] = jb;
+            idx[d] = jd;
+            idx[a] = s == 0 ? 0 : layout_.n(a) - 1;
+            const Index cell = layout_.linear(idx[0], idx[1], idx[2]);
+            if (layout_.is_solid(cell)) continue;  // a face closed by the solid carries nothing
+            const Index q = s == 0 ? cell : cell + layout_.stride(a);
+            q_face += u_[a][q] * area;
+          }
+        flux[static_cast<std::size_t>(2 * a + s)] = s == 0 ? q_face : -q_face;
+        total += flux[static_cast<std::size_t>(2 * a + s)];
+        scale += std::abs(q_face);
+      }
+    }
+    if (std::abs(total) <= 1e-10 * scale) return;
+    std::ostringstream os;
+    os << "IncompressibleFlow: the boundary fluxes do not balance and no face is open (Outflow or "
+          "ConstantPressure): net inflow "
+       << total << " m^3/s (inflow per face:";
+    for (int f = 0; f < 6; ++f)
+      if (!layout_.periodic(f / 2))
+        os << " " << face_name(static_cast<Face>(f)) << " " << flux[static_cast<std::size_t>(f)];
+    os << " m^3/s); the projection would drop it. Balance the inflow, leak and wall velocities, or "
+          "open a face";
+    throw InvalidParameter(os.str());
+  }
 
   // The first adaptive step of a shear-dependent fluid needs eta from the initial field.
   void prime_viscosity() {

@@ -11,7 +11,10 @@
 ///   - Otherwise by conjugate gradients (core/solvers/conjugate_gradient.hpp) on the same
 ///     homogeneous operator, restricted to the fluid unknowns (identity on every other stored
 ///     entry: the MaskedOperator contract, with the masking fused into the ghost fill so that an
-///     application costs one copy). A solve that misses its tolerance throws ConvergenceError.
+///     application costs one copy), Jacobi-preconditioned (the diagonal of the interior stencil:
+///     it takes out the viscosity contrast of a power-law fluid). A solve that misses its
+///     tolerance throws ConvergenceError.
+/// The implicit operator D is the viscosity field's reference operator (viscosity_field.hpp).
 
 #include <algorithm>
 #include <array>
@@ -32,32 +35,33 @@
 
 namespace proppant::cfd {
 
-/// y = x - beta D_c x on the fluid unknowns of component c (homogeneous boundary data), y = x on
-/// every other stored entry. Vectors are whole fields in the shared storage layout.
+/// y = x - beta D_c x on the fluid unknowns of component c with homogeneous boundary data.
+/// Vectors hold the unknowns only (the for_active order of `unknowns`); the scratch field must
+/// be zero everywhere except on those unknowns and on the boundary faces and ghosts, which every
+/// application rewrites.
 template <class Viscosity>
 struct HelmholtzOperator {
   const FaceLayout* layout;
   const GhostFiller* ghosts;
   const Viscosity* viscosity;
-  const std::vector<char>* free;  ///< 1 on the unknowns of component c
-  Field3<double>* scratch;        ///< a field-shaped work array
+  const std::vector<Index>* unknowns;  ///< linear indices of the fluid unknowns of component c
+  Field3<double>* scratch;             ///< a field-shaped work array
   int component;
   double beta;  ///< theta dt / rho [m^3 s / kg]
   double time;  ///< only passed to the ghost fill
 
-  Index size() const { return layout->storage_size(); }
+  Index size() const { return static_cast<Index>(unknowns->size()); }
   void apply(const VecX& x, VecX& y) const {
     Field3<double>& s = *scratch;
+    const std::vector<Index>& idx = *unknowns;
     const Index n = size();
     y.resize(n);
-    for (Index q = 0; q < n; ++q) {
-      const bool f = (*free)[static_cast<std::size_t>(q)] != 0;
-      s[q] = f ? x[q] : 0.0;
-      y[q] = x[q];
-    }
+    for (Index k = 0; k < n; ++k) s[idx[static_cast<std::size_t>(k)]] = x[k];
     ghosts->velocity(component, s, time, true);
-    const int c = component;
-    layout->for_active(c, [&](Index q) { y[q] = s[q] - beta * viscosity->diffusion(*layout, c, s, q); });
+    for (Index k = 0; k < n; ++k) {
+      const Index q = idx[static_cast<std::size_t>(k)];
+      y[k] = s[q] - beta * viscosity->diffusion(*layout, component, s, q);
+    }
   }
 };
 
@@ -78,8 +82,7 @@ class MomentumSolver {
         continue;
       }
       if (cg_work_.storage_size() == 0) cg_work_ = grid.make_field();
-      free_[c].assign(static_cast<std::size_t>(L.storage_size()), 0);
-      L.for_active(c, [&](Index q) { free_[c][static_cast<std::size_t>(q)] = 1; });
+      L.for_active(c, [&](Index q) { unknowns_[c].push_back(q); });
     }
   }
 
@@ -88,11 +91,15 @@ class MomentumSolver {
   const CgParams& cg_params() const { return cg_; }
 
   /// Direct solve of (I - beta D_c) x = rhs for a constant viscosity eta; x gets the solution
-  /// and its ghosts at time t.
+  /// and its ghosts at time t. With verify, the residual of the solve is checked (ConvergenceError
+  /// above 1e-10 relative: a wrong spectral axis or boundary fold would show there).
   template <class Viscosity>
   void solve_direct(const FaceLayout& L, const GhostFiller& ghosts, const Viscosity& visc, int c,
-                    const Field3<double>& rhs, double beta, double eta, double t, Field3<double>& x) {
-    // bc_work_ is zero everywhere except on boundary faces and ghosts, which the fill rewrites.
+                    const Field3<double>& rhs, double beta, double eta, double t, Field3<double>& x,
+                    bool verify = false) {
+    // bc_work_ is zero on every position that is interior for some component: the fill below
+    // writes only boundary faces and ghosts of c, and those of c's normal faces that are
+    // interior positions of the other components are cleared again after the solve.
     Field3<double>& bc_only = bc_work_;
     ghosts.velocity(c, bc_only, t, false);
     auto& solver = *helmholtz_[c];
@@ -124,6 +131,20 @@ class MomentumSolver {
         for (Index i = 0; i < m[0]; ++i) x[row + i] = in[i];
       }
     ghosts.velocity(c, x, t, false);
+    if (verify) {
+      double rmax = 0.0, scale = 0.0;
+      L.for_active(c, [&](Index q) {
+        rmax = std::max(rmax, std::abs(rhs[q] - (x[q] - beta * visc.diffusion(L, c, x, q))));
+        scale = std::max(scale, std::abs(rhs[q]));
+      });
+      if (!(rmax <= 1e-10 * scale)) {
+        std::ostringstream os;
+        os << "IncompressibleFlow: the direct Crank-Nicolson solve of velocity component " << c
+           << " at t = " << t << " s left a residual " << rmax << " (right-hand side " << scale << ")";
+        throw ConvergenceError(os.str());
+      }
+    }
+    ghosts.clear_normal_faces(c, bc_only);
   }
 
   /// Conjugate-gradient solve of (I - beta D_c) x = rhs; x holds the initial guess (u^n) and gets
@@ -132,27 +153,32 @@ class MomentumSolver {
   template <class Viscosity>
   int solve_iterative(const FaceLayout& L, const GhostFiller& ghosts, const Viscosity& visc, int c,
                       const Field3<double>& rhs, double beta, double t, Field3<double>& x) {
-    const std::vector<char>& free = free_[c];
-    const Index n = L.storage_size();
+    const std::vector<Index>& idx = unknowns_[c];
+    const Index n = static_cast<Index>(idx.size());
     // Boundary data to the right-hand side: b = rhs + beta D(boundary values only).
-    Field3<double>& bc_only = cg_work_;
-    bc_only.fill(0.0);
-    ghosts.velocity(c, bc_only, t, false);
-    b_.setZero(n);
-    x_.setZero(n);
-    L.for_active(c, [&](Index q) {
-      b_[q] = rhs[q] + beta * visc.diffusion(L, c, bc_only, q);
-      x_[q] = x[q];
-    });
-    const HelmholtzOperator<Viscosity> op{&L, &ghosts, &visc, &free, &bc_only, c, beta, t};
-    const CgResult res = conjugate_gradient(op, b_, x_, cg_);
+    Field3<double>& work = cg_work_;
+    work.fill(0.0);
+    ghosts.velocity(c, work, t, false);
+    b_.resize(n);
+    x_.resize(n);
+    diag_.resize(n);
+    for (Index k = 0; k < n; ++k) {
+      const Index q = idx[static_cast<std::size_t>(k)];
+      b_[k] = rhs[q] + beta * visc.diffusion(L, c, work, q);
+      x_[k] = x[q];
+      diag_[k] = 1.0 - beta * visc.diffusion_diagonal(L, c, q);
+    }
+    work.fill(0.0);  // from here the operator's scratch
+    const JacobiPreconditioner jacobi(diag_);
+    const HelmholtzOperator<Viscosity> op{&L, &ghosts, &visc, &idx, &work, c, beta, t};
+    const CgResult res = conjugate_gradient(op, b_, x_, cg_, jacobi);
     if (!res.converged) {
       std::ostringstream who;
       who << "IncompressibleFlow: Crank-Nicolson solve of velocity component " << c << " at t = " << t
           << " s";
       require_converged(who.str(), res, cg_);
     }
-    L.for_active(c, [&](Index q) { x[q] = x_[q]; });
+    for (Index k = 0; k < n; ++k) x[idx[static_cast<std::size_t>(k)]] = x_[k];
     ghosts.velocity(c, x, t, false);
     return res.iterations;
   }
@@ -186,10 +212,10 @@ class MomentumSolver {
 
   CgParams cg_;
   std::array<std::optional<FftPoissonSolver>, 3> helmholtz_;
-  std::array<std::vector<char>, 3> free_;  // CG components only
-  Field3<double> bc_work_;                 // direct solves: boundary values only
-  Field3<double> cg_work_;                 // iterative solves: boundary values, then the operator's scratch
-  VecX b_, x_;
+  std::array<std::vector<Index>, 3> unknowns_;  // CG components only: the fluid unknowns
+  Field3<double> bc_work_;                      // direct solves: boundary values only
+  Field3<double> cg_work_;  // iterative solves: boundary values, then the operator's scratch
+  VecX b_, x_, diag_;
 };
 
 }  // namespace proppant::cfd

@@ -128,6 +128,46 @@ inline double diffusion(const FaceLayout& L, const Field3<double>& eta_cell,
   return sum;
 }
 
+/// Coefficient of x[q] in diffusion(L, eta, c, x, q) (ghost mirrors left out).
+inline double diffusion_diagonal(const FaceLayout& L, double eta, int c, Index q) {
+  double sum = 0.0;
+  for (int ia = 0; ia < L.nlive(); ++ia) {
+    const int a = L.live(ia);
+    const Index sa = L.offset(a);
+    double k = -2.0;
+    if (a != c && L.masked()) {
+      if (L.flag(c, q + sa) == FaceFlag::solid_in) k -= 1.0;
+      if (L.flag(c, q - sa) == FaceFlag::solid_in) k -= 1.0;
+    }
+    sum += k * L.ih2(a);
+  }
+  return eta * sum;
+}
+
+/// Coefficient of x[q] in diffusion(L, eta_cell, eta_edge, c, x, q) (ghost mirrors left out).
+inline double diffusion_diagonal(const FaceLayout& L, const Field3<double>& eta_cell,
+                                 const std::array<Field3<double>, 3>& eta_edge, int c, Index q) {
+  double sum = 0.0;
+  const Index sc = L.offset(c);
+  for (int ia = 0; ia < L.nlive(); ++ia) {
+    const int a = L.live(ia);
+    const Index sa = L.offset(a);
+    double eh, el;
+    if (a == c) {
+      eh = eta_cell[q];
+      el = eta_cell[q - sc];
+    } else {
+      const Field3<double>& ee = eta_edge[3 - a - c];
+      eh = ee[q + sa];
+      el = ee[q];
+      if (L.masked() && L.flag(c, q + sa) == FaceFlag::solid_in) eh *= 2.0;
+      if (L.masked() && L.flag(c, q - sa) == FaceFlag::solid_in) el *= 2.0;
+    }
+    sum -= (eh + el) * L.ih2(a);
+  }
+  return sum;
+}
+
 /// div(eta grad u^T)_c at c-face q (variable viscosity).
 inline double transposed_stress(const FaceLayout& L, const Field3<double>& eta_cell,
                                 const std::array<Field3<double>, 3>& eta_edge, const VelocityField& u, int c,

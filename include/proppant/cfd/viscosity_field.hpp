@@ -3,7 +3,8 @@
 /// The viscosity of the flow engine: the only caller of the rheology (2.5)-(2.7) and turbulence
 /// policies. For a constant viscosity it holds one number; for a shear-dependent one it holds
 /// eta at cell centres and on the three edge families, evaluated once per step from the velocity
-/// extrapolated to the mid-step, and the explicit transposed stress div(eta grad u^T) / rho.
+/// extrapolated to the mid-step, and splits the viscous term into an implicit reference part
+/// and an explicit remainder.
 ///
 /// Shear rate (2.6)-(2.7): gamma^2 = 2 sum_i (d_i u_i)^2 + sum_{i<j} e_ij^2, the diagonal part at
 /// cell centres, e_ij = d_j u_i + d_i u_j exactly on its own edges (family p = the edges parallel
@@ -11,9 +12,22 @@
 /// elsewhere. A face inside a solid mirrors its fluid neighbour (the wall half-way), as in the
 /// viscous flux.
 ///
-/// Mid-step: ue = u^n + (dt / 2 dt_old)(u^n - u^{n-1}) (first step: u^n) gives eta^{n+1/2} and the
-/// transposed stress at t^{n+1/2}, so that both the Crank-Nicolson diffusion and the explicit
-/// stress are centred: second order in time (a viscosity lagged at t^n makes it first order).
+/// Splitting. The viscous term V(u) = div(eta (grad u + grad u^T)) = D(u) + T(u), D = div(eta
+/// grad .), T = div(eta grad .^T), is written V = R(u) + [V(u) - R(u)] with a reference R taken by
+/// Crank-Nicolson and the remainder V - R explicitly, at the velocity ue extrapolated to the
+/// mid-step, ue = u^n + (dt / 2 dt_old)(u^n - u^{n-1}) (first step: u^n). Both parts are centred
+/// at t^{n+1/2}: second order in time. For a scalar mode with implicit rate a_R and true rate a
+/// this scheme is stable for every dt when 0 <= a <= a_R (the amplification roots have modulus
+/// <= 1 for a / a_R in [0, 1], checked on a grid of a_R up to 1e5): R must dominate V.
+///   - ViscousSplitting::local (default): R = 2 D. For a solenoidal field the Cauchy-Schwarz
+///     bound |int eta grad u : grad u^T| <= int eta |grad u|^2 gives 0 <= -<u, V u> <= -2 <u, D u>,
+///     so R dominates V whatever the viscosity contrast, and the step is limited by advection
+///     only. R has variable coefficients: conjugate gradients (Jacobi-preconditioned).
+///   - ViscousSplitting::constant: R = eta_ref L with eta_ref = 2 max eta (the same bound with a
+///     constant), which the FFT solves directly on an unmasked box; but for a / a_R << 1 the
+///     scheme relaxes at a / (2 a_R) per step instead of a, so with a large viscosity contrast
+///     (a power-law plug at the shear-rate cut-off) transients and the approach to steady state
+///     are slowed by up to eta_ref / eta: use it for mild contrasts only (docs/cfd.md).
 
 #include <algorithm>
 #include <array>
@@ -32,6 +46,12 @@
 
 namespace proppant::cfd {
 
+/// How a shear-dependent viscosity is split between the implicit and explicit parts (see above).
+enum class ViscousSplitting {
+  local,    ///< implicit 2 div(eta grad u), variable coefficients (conjugate gradients)
+  constant  ///< implicit 2 max(eta) L (FFT where the box allows it)
+};
+
 /// Viscosity of a fluid policy and a turbulence policy on the MAC grid.
 template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence>
 class ViscosityField {
@@ -39,8 +59,9 @@ class ViscosityField {
   /// True when eta is one number (Newtonian, laminar): no field, no per-step update.
   static constexpr bool constant = !Fluid::shear_dependent && !Turbulence::adds_viscosity;
 
-  ViscosityField(const MacGrid& grid, Fluid fluid, Turbulence turbulence)
-      : fluid_(std::move(fluid)), turbulence_(std::move(turbulence)) {
+  ViscosityField(const MacGrid& grid, Fluid fluid, Turbulence turbulence,
+                 ViscousSplitting splitting = ViscousSplitting::local)
+      : fluid_(std::move(fluid)), turbulence_(std::move(turbulence)), splitting_(splitting) {
     if constexpr (constant) {
       eta_const_ = fluid_.viscosity(0.0);
       require_positive("IncompressibleFlow", "viscosity", eta_const_);
@@ -51,7 +72,7 @@ class ViscosityField {
         eta_edge_[c] = grid.make_field();
         g_cell_[c] = grid.make_field();
         u_prev_[c] = grid.make_field();
-        stress_t_[c] = grid.make_field();
+        explicit_[c] = grid.make_field();
       }
     }
   }
@@ -68,23 +89,39 @@ class ViscosityField {
       return eta_cell_[q];
     }
   }
-  /// min(max |eta jump between neighbour fluid cells|, eta_max - eta_min) [Pa s] (variable only).
-  double range() const { return eta_range_; }
-  /// The explicit transposed stress div(eta grad ue^T) / rho on the c faces [m/s^2].
-  const Field3<double>& transposed_stress(int c) const { return stress_t_[c]; }
+  /// Largest fluid viscosity of the last update [Pa s] (variable only).
+  double max_viscosity() const { return eta_max_; }
+  ViscousSplitting splitting() const { return splitting_; }
+  /// Whether the implicit operator has one constant coefficient (FFT-solvable on a box).
+  bool implicit_is_constant() const { return constant || splitting_ == ViscousSplitting::constant; }
+  /// That coefficient [Pa s]: eta, or the reference 2 max(eta) of the constant splitting.
+  double implicit_eta() const { return constant ? eta_const_ : eta_ref_; }
+  /// The explicit viscous remainder (V - R)(ue) / rho on the c faces [m/s^2] (variable only).
+  const Field3<double>& explicit_part(int c) const { return explicit_[c]; }
   const Field3<double>& cell_field() const { return eta_cell_; }
   const std::array<Field3<double>, 3>& edge_fields() const { return eta_edge_; }
 
-  /// div(eta grad x_c) at c-face q (the implicit part of the viscous term).
+  /// The implicit viscous operator R(x)_c at c-face q [Pa s / m^2 * (units of x)].
   double diffusion(const FaceLayout& L, int c, const Field3<double>& x, Index q) const {
     if constexpr (constant) {
       return stencil::diffusion(L, eta_const_, c, x, q);
     } else {
-      return stencil::diffusion(L, eta_cell_, eta_edge_, c, x, q);
+      if (splitting_ == ViscousSplitting::constant) return stencil::diffusion(L, eta_ref_, c, x, q);
+      return local_factor * stencil::diffusion(L, eta_cell_, eta_edge_, c, x, q);
+    }
+  }
+  /// The diagonal of R at c-face q (interior stencil; ghost mirrors left out): for a Jacobi
+  /// preconditioner.
+  double diffusion_diagonal(const FaceLayout& L, int c, Index q) const {
+    if constexpr (constant) {
+      return stencil::diffusion_diagonal(L, eta_const_, c, q);
+    } else {
+      if (splitting_ == ViscousSplitting::constant) return stencil::diffusion_diagonal(L, eta_ref_, c, q);
+      return local_factor * stencil::diffusion_diagonal(L, eta_cell_, eta_edge_, c, q);
     }
   }
 
-  /// eta and the transposed stress at t^{n+1/2} from u^n and the previous step's u^{n-1}
+  /// eta and the explicit remainder at t^{n+1/2} from u^n and the previous step's u^{n-1}
   /// (has_old: a previous step exists, of length dt_old); skips components marked dormant.
   void midstep(const FaceLayout& L, const GhostFiller& ghosts, const VelocityField& u, double dt,
                double dt_old, bool has_old, double density, const std::array<bool, 3>& dormant) {
@@ -103,7 +140,11 @@ class ViscosityField {
     for (int c = 0; c < 3; ++c)
       if (!dormant[c])
         L.for_active(c, [&](Index q) {
-          stress_t_[c][q] = inv_rho * stencil::transposed_stress(L, eta_cell_, eta_edge_, ue, c, q);
+          // (V - R)(ue) = T(ue) + D(ue) - R(ue).
+          const double t = stencil::transposed_stress(L, eta_cell_, eta_edge_, ue, c, q);
+          const double d = stencil::diffusion(L, eta_cell_, eta_edge_, c, ue[c], q);
+          const double r = diffusion(L, c, ue[c], q);
+          explicit_[c][q] = inv_rho * (t + d - r);
         });
     for (int c = 0; c < 3; ++c) u_prev_[c] = u[c];
   }
@@ -134,8 +175,8 @@ class ViscosityField {
             out[q] = eab * eab;
           }
     }
-    double eta_min = std::numeric_limits<double>::infinity(), eta_max = 0.0;
-    const double hmin = std::min({L.h(0), L.h(1), L.h(2)});
+    double eta_max = 0.0;
+    const double hmin = L.h_min();
     auto eta_of = [&](double gamma2) {
       const double g = std::sqrt(std::max(gamma2, 0.0));
       double e = fluid_.viscosity(g);
@@ -158,10 +199,7 @@ class ViscosityField {
       total_[q] = g2;
       const double e = eta_of(g2);
       eta_cell_[q] = L.is_solid(q) ? 0.0 : e;
-      if (!L.is_solid(q)) {
-        eta_min = std::min(eta_min, e);
-        eta_max = std::max(eta_max, e);
-      }
+      if (!L.is_solid(q)) eta_max = std::max(eta_max, e);
     });
     ghosts.cell_neumann(eta_cell_);
     ghosts.cell_neumann(total_);
@@ -183,23 +221,18 @@ class ViscosityField {
             double rest = 0.0;
             for (Index cq : cells) rest += total_[cq] - g_cell_[pidx][cq];
             out[q] = eta_of(out[q] + 0.25 * rest);
+            // An edge next to a fluid cell carries a tangential flux: it counts for the reference.
+            bool fluid = false;
+            for (Index cq : cells) fluid = fluid || !L.is_solid(cq);
+            if (fluid) eta_max = std::max(eta_max, out[q]);
           }
       if (L.periodic(a) && !L.trivial(a)) ghosts.wrap(out, a);
       if (L.periodic(b) && !L.trivial(b)) ghosts.wrap(out, b);
       const int cax = 3 - a - b;
       if (L.periodic(cax) && !L.trivial(cax)) ghosts.wrap(out, cax);
     }
-    // The explicit transposed stress of a solenoidal field is grad(eta) . grad(u)^T: its
-    // stiffness is set by the viscosity jump between neighbouring cells, not by eta itself.
-    double jump = 0.0;
-    L.for_cells([&](Index, Index, Index, Index q) {
-      if (L.is_solid(q)) return;
-      for (int ia = 0; ia < L.nlive(); ++ia) {
-        const Index qn = q + L.offset(L.live(ia));
-        if (!L.is_solid(qn)) jump = std::max(jump, std::abs(eta_cell_[qn] - eta_cell_[q]));
-      }
-    });
-    eta_range_ = std::min(jump, eta_max - eta_min);
+    eta_max_ = eta_max;
+    eta_ref_ = local_factor * eta_max;
   }
 
  private:
@@ -211,15 +244,20 @@ class ViscosityField {
     return 0.25 * (e[q] + e[q + sa] + e[q + sb] + e[q + sa + sb]);
   }
 
+  // R = 2 D bounds V = D + T for solenoidal fields (see the file comment).
+  static constexpr double local_factor = 2.0;
+
   Fluid fluid_;
   Turbulence turbulence_;
+  ViscousSplitting splitting_ = ViscousSplitting::local;
   double eta_const_ = 0.0;
-  double eta_range_ = 0.0;
+  double eta_max_ = 0.0;
+  double eta_ref_ = 0.0;
   Field3<double> eta_cell_, total_;
   std::array<Field3<double>, 3> eta_edge_, g_cell_;
   // u^{n-1}, overwritten by the mid-step extrapolation while eta is evaluated, then u^n again.
   std::array<Field3<double>, 3> u_prev_;
-  std::array<Field3<double>, 3> stress_t_;
+  std::array<Field3<double>, 3> explicit_;  // (V - R)(ue) / rho
 };
 
 }  // namespace proppant::cfd
