@@ -30,7 +30,8 @@ TEST_CASE("Flow fields written as VTK image data are read back by VTK's own XML 
 
   // The reader is a required test dependency (README: apt-get install python3-vtk9): without it
   // this test fails instead of passing unchecked (issue 9, defect 5).
-  INFO("python3-vtk9 is required for this test: apt-get install python3-vtk9 (file written to " << out << ")");
+  INFO("python3-vtk9 is required for this test: apt-get install python3-vtk9 (file written to " << out
+                                                                                                << ")");
   REQUIRE(std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") == 0);
   const std::filesystem::path script = std::filesystem::path(PROPPANT_TEST_OUTPUT_DIR) / "cfd_vtk_read.py";
   const std::filesystem::path result = std::filesystem::path(PROPPANT_TEST_OUTPUT_DIR) / "cfd_vtk_read.txt";
