@@ -40,7 +40,7 @@ int run(int argc, char** argv) {
   std::string out_dir = ".";
   proppant::examples::Args args("example_04_cavity",
                                 "Lid-driven cavity against Ghia, Marchi and Botella & Peyret");
-  args.integer("--n", cells, "cells per side (even)", 2, 8192)
+  args.integer("--n", cells, "cells per side (even)", 2, 1000000)
       .real("--re", re, "Reynolds number", 1e-6, 1e5)
       .real("--t-end", t_end, "end time [lid lengths / lid velocity]", 0.0, 1e6)
       .real("--cfl", cfl, "Courant number of the adaptive step", 1e-6, 1.0)

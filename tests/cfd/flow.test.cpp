@@ -267,6 +267,24 @@ TEST_CASE("Flow engine rejects bad input with messages naming component, paramet
       "SolidMask: fluid cell count = 0 is outside [1, inf) (the signed distance leaves no fluid)");
 }
 
+TEST_CASE("Grid-allocating constructors refuse a grid the machine cannot hold, naming the grid and the bytes",
+          "[cfd][errors][memory]") {
+  // Issue 9, defect 6: example_04_cavity --n 100000 died in std::bad_alloc. The estimate is made
+  // before any field is allocated (core/memory.hpp compares it with the physical memory).
+  const MacGrid huge({100000, 100000, 1}, Vec3(1, 1, 1e-5));
+  CHECK_THROWS_AS(IncompressibleFlow(huge, BoxBoundary{}, rheology::Newtonian{}), InvalidParameter);
+  CHECK_THROWS_WITH(
+      IncompressibleFlow(huge, BoxBoundary{}, rheology::Newtonian{}),
+      Catch::Matchers::StartsWith("IncompressibleFlow: a 100000 x 100000 x 1 grid needs 6.72036e+12 "
+                                  "bytes, more than this machine's"));
+  CHECK_THROWS_WITH(
+      FftPoissonSolver({100000, 100000, 100}, {1.0, 1.0, 1.0},
+                       {PoissonAxis::periodic, PoissonAxis::periodic, PoissonAxis::periodic}),
+      Catch::Matchers::StartsWith("FftPoissonSolver: a 100000 x 100000 x 100 transform needs 1.6e+13 bytes"));
+  CHECK_THROWS_WITH(SolidMask(MacGrid({100000, 100000, 100}, Vec3(1, 1, 1)), [](const Vec3&) { return 1.0; }),
+                    Catch::Matchers::StartsWith("SolidMask: a 100000 x 100000 x 100 grid needs 1e+12 bytes"));
+}
+
 TEST_CASE("A closed box whose boundary fluxes do not balance is rejected, naming the faces and the imbalance",
           "[cfd][errors][porous]") {
   // Issue 9, defect 3: with no open face the projection is a pure-Neumann problem and silently

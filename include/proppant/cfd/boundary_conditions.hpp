@@ -114,10 +114,12 @@ class BoxBoundary {
         const Face f = make_face(a, s);
         const auto& c = at(a, s);
         if (const auto* m = std::get_if<MovingWall>(&c)) {
-          for (int d = 0; d < 3; ++d) require_finite("BoxBoundary", "MovingWall.velocity", m->velocity[d]);
+          for (int d = 0; d < 3; ++d)
+            require_finite("BoxBoundary", "MovingWall.velocity[" + std::to_string(d) + "]", m->velocity[d]);
           if (m->velocity[a] != 0.0)
             throw_invalid("BoxBoundary",
-                          std::string("MovingWall.velocity (normal component, face ") + face_name(f) + ")",
+                          "MovingWall.velocity[" + std::to_string(a) + "] (normal component, face " +
+                              face_name(f) + ")",
                           m->velocity[a], "[0, 0] (a wall moves in its own plane)");
         } else if (const auto* in = std::get_if<Inflow>(&c)) {
           if (!in->velocity)

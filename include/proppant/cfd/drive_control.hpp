@@ -46,7 +46,8 @@ class DriveControl {
                       "periodic axes of the box");
     } else if (const auto* g = std::get_if<MeanPressureGradient>(&drive)) {
       for (int a = 0; a < 3; ++a)
-        require_finite("IncompressibleFlow", "MeanPressureGradient.gradient", g->gradient[a]);
+        require_finite("IncompressibleFlow", "MeanPressureGradient.gradient[" + std::to_string(a) + "]",
+                       g->gradient[a]);
     }
     drive_ = std::move(drive);
     gradient_ = Vec3::Zero();

@@ -36,6 +36,7 @@
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/core/detail/fftw.hpp"
 #include "proppant/core/error.hpp"
+#include "proppant/core/memory.hpp"
 #include "proppant/core/types.hpp"
 
 namespace proppant::cfd {
@@ -227,6 +228,12 @@ class FftPoissonSolver {
       eig_[a] = std::move(sp[a].eigenvalues);
     }
     scale_ = 1.0 / norm;
+    // The buffer plus FFTW's own work arrays (at most one more buffer for r2r plans).
+    const double cells = static_cast<double>(n_[0]) * static_cast<double>(n_[1]) * static_cast<double>(n_[2]);
+    require_memory("FftPoissonSolver",
+                   "a " + std::to_string(n_[0]) + " x " + std::to_string(n_[1]) + " x " +
+                       std::to_string(n_[2]) + " transform",
+                   16.0 * cells);
     const std::size_t total = static_cast<std::size_t>(n_[0] * n_[1] * n_[2]);
     buffer_ = proppant::detail::FftwBuffer<double>(total);
     const unsigned flags = planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;

@@ -57,6 +57,7 @@
 #include "proppant/cfd/viscosity_field.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
+#include "proppant/core/memory.hpp"
 #include "proppant/rheology/concepts.hpp"
 
 namespace proppant::cfd {
@@ -108,7 +109,7 @@ class IncompressibleFlow {
 
   IncompressibleFlow(const MacGrid& grid, BoxBoundary boundary, Fluid fluid, Params params = {},
                      SolidMask mask = {}, Turbulence turbulence = {})
-      : grid_(grid),
+      : grid_(memory_checked(grid, mask)),
         bc_(validated(std::move(boundary))),
         params_(validated(params)),
         mask_(std::move(mask)),
@@ -328,6 +329,25 @@ class IncompressibleFlow {
   }
 
  private:
+  // Estimate the bytes the engine will hold and refuse a grid this machine cannot hold (instead
+  // of std::bad_alloc or the OOM killer halfway through the constructor).
+  static const MacGrid& memory_checked(const MacGrid& g, const SolidMask& mask) {
+    const double n0 = static_cast<double>(g.cells(0)), n1 = static_cast<double>(g.cells(1)),
+                 n2 = static_cast<double>(g.cells(2));
+    const double storage = (n0 + 3.0) * (n1 + 3.0) * (n2 + 3.0);  // a field: n + 1 values + 2 ghosts per axis
+    const double cells = n0 * n1 * n2;
+    const bool masked = mask.any();
+    // u, force, two AB2 terms (3 each), p, rhs, phi, div u*, one solver scratch (+ masked scratch);
+    // shear-dependent: eta at cells and edges, gamma^2 work, u^{n-1}, the explicit remainder.
+    const double fields = 18.0 + (masked ? 1.0 : 0.0) + (constant_viscosity_ ? 0.0 : 14.0);
+    // FFT buffers (pressure + three Helmholtz), Krylov vectors, face flags and solid flags.
+    const double bytes = 8.0 * (fields * storage + 4.0 * cells + 6.0 * cells) + 4.0 * storage;
+    std::ostringstream what;
+    what << "a " << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2) << " grid";
+    require_memory("IncompressibleFlow", what.str(), bytes);
+    return g;
+  }
+
   static BoxBoundary validated(BoxBoundary bc) {
     bc.validate();
     return bc;
@@ -340,6 +360,8 @@ class IncompressibleFlow {
       throw_invalid("IncompressibleFlow", "max_time_step", p.max_time_step, "(0, inf]");
     require_positive("IncompressibleFlow", "momentum_tolerance", p.momentum_tolerance);
     require_positive("IncompressibleFlow", "pressure_tolerance", p.pressure_tolerance);
+    require_in_range("IncompressibleFlow", "momentum_max_iterations", p.momentum_max_iterations, 1, 1e9);
+    require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
     return p;
   }
 

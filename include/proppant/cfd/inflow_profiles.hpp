@@ -35,6 +35,14 @@ struct SlotInflow {
   double branch_fraction = 0.0;  ///< beta (6.1), in [0, 1]
 };
 
+namespace detail {
+// The wall position must be finite and the flow sign +1 or -1.
+inline void check_slot_placement(const char* who, const SlotInflow& s) {
+  require_finite(who, "wall_position", s.wall_position);
+  if (!(s.flow_sign == 1.0 || s.flow_sign == -1.0)) throw_invalid(who, "flow_sign", s.flow_sign, "{-1, +1}");
+}
+}  // namespace detail
+
 /// Eq. (3.1)/(6.1) profile on an inflow face; zero outside the slot.
 inline Inflow power_law_slot_inflow(const SlotInflow& s) {
   require_positive("power_law_slot_inflow", "slot_width", s.slot_width);
@@ -45,6 +53,7 @@ inline Inflow power_law_slot_inflow(const SlotInflow& s) {
   require_in_range("power_law_slot_inflow", "flow_axis", s.flow_axis, 0, 2);
   if (s.wall_axis == s.flow_axis)
     throw_invalid("power_law_slot_inflow", "flow_axis", s.flow_axis, "{0, 1, 2} without wall_axis");
+  detail::check_slot_placement("power_law_slot_inflow", s);
   const double umax = correlations::slot_max_over_mean_velocity(s.flow_index) * s.mean_velocity;
   return Inflow{[s, umax](const Vec3& x, double) {
     Vec3 u = Vec3::Zero();
@@ -70,6 +79,7 @@ inline Inflow turbulent_slot_inflow(const SlotInflow& s, double kinematic_viscos
   require_in_range(who, "wall_axis", s.wall_axis, 0, 2);
   require_in_range(who, "flow_axis", s.flow_axis, 0, 2);
   if (s.wall_axis == s.flow_axis) throw_invalid(who, "flow_axis", s.flow_axis, "{0, 1, 2} without wall_axis");
+  detail::check_slot_placement(who, s);
   const auto profile = correlations::turbulent_slot_profile((1.0 - s.branch_fraction) * s.mean_velocity,
                                                             s.slot_width, kinematic_viscosity, law);
   const double half = 0.5 * s.slot_width;

@@ -25,10 +25,11 @@ class MacGrid {
   MacGrid(std::array<Index, 3> cells, Vec3 lengths, Vec3 origin = Vec3::Zero()) : n_(cells), origin_(origin) {
     static constexpr const char* names[3] = {"cells_x", "cells_y", "cells_z"};
     static constexpr const char* lnames[3] = {"length_x", "length_y", "length_z"};
+    static constexpr const char* onames[3] = {"origin_x", "origin_y", "origin_z"};
     for (int a = 0; a < 3; ++a) {
       if (cells[a] < 1) throw_invalid("MacGrid", names[a], static_cast<double>(cells[a]), "[1, inf)");
       require_positive("MacGrid", lnames[a], lengths[a]);
-      require_finite("MacGrid", "origin", origin[a]);
+      require_finite("MacGrid", onames[a], origin[a]);
       h_[a] = lengths[a] / static_cast<double>(cells[a]);
     }
     lengths_ = lengths;

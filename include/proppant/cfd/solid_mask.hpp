@@ -14,11 +14,13 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <utility>
 
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
+#include "proppant/core/memory.hpp"
 
 namespace proppant::cfd {
 
@@ -63,7 +65,7 @@ class SolidMask {
 
   /// Solid where solid_distance(cell centre) < 0. Throws InvalidParameter when no fluid remains.
   SolidMask(const MacGrid& grid, const SignedDistance& solid_distance)
-      : solid_(grid.cells(0), grid.cells(1), grid.cells(2), 0, 0) {
+      : solid_(memory_checked(grid).cells(0), grid.cells(1), grid.cells(2), 0, 0) {
     Index fluid = 0;
     Index solid = 0;
     for (Index k = 0; k < grid.cells(2); ++k)
@@ -87,6 +89,15 @@ class SolidMask {
   bool solid(Index i, Index j, Index k) const { return any_ && solid_(i, j, k) != 0; }
 
  private:
+  static const MacGrid& memory_checked(const MacGrid& g) {
+    require_memory(
+        "SolidMask",
+        "a " + std::to_string(g.cells(0)) + " x " + std::to_string(g.cells(1)) + " x " +
+            std::to_string(g.cells(2)) + " grid",
+        static_cast<double>(g.cells(0)) * static_cast<double>(g.cells(1)) * static_cast<double>(g.cells(2)));
+    return g;
+  }
+
   Field3<std::uint8_t> solid_;
   bool any_ = false;
   Index fluid_cells_ = -1;
