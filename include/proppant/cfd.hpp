@@ -4,6 +4,7 @@
 /// mask, FFT pressure solver, periodic drives, turbulence slot and the incompressible engine.
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
+#include "proppant/cfd/flow_forces.hpp"
 #include "proppant/cfd/flow_vtk.hpp"
 #include "proppant/cfd/incompressible_flow.hpp"
 #include "proppant/cfd/inflow_profiles.hpp"

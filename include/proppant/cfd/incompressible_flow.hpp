@@ -265,6 +265,7 @@ class IncompressibleFlow {
       gh.predict_open_faces(c, u_[c], p_, dt / params_.density / layout_.h(c));
     }
     std::swap(expl_old_, expl_new_);
+    dt_before_ = has_old_ ? dt_old_ : 0.0;
     dt_old_ = dt;
     has_old_ = true;
   }
@@ -321,6 +322,30 @@ class IncompressibleFlow {
     const Index q = layout_.linear(i, j, k);
     for (int c = 0; c < 3; ++c) v[c] = 0.5 * (u_[c][q] + u_[c][q + layout_.offset(c)]);
     return v;
+  }
+
+  /// Pressure at cell (i, j, k) at time() [Pa]: p^{n+1/2} extrapolated linearly in time with the
+  /// last increment, p^{n+1/2} + dt_n / (dt_n + dt_{n-1}) (p^{n+1/2} - p^{n-1/2}); after one step
+  /// only p^{1/2}.
+  double cell_pressure(Index i, Index j, Index k) const {
+    return pressure_at_linear(layout_.linear(i, j, k));
+  }
+  /// The same at a linear cell index (ghost cells included: their ghost rule applies).
+  double pressure_at_linear(Index q) const {
+    if (steps_ < 2) return p_[q];
+    return p_[q] + dt_old_ / (dt_old_ + dt_before_) * projection_.pressure_increment()[q];
+  }
+
+  /// The viscous force density (div tau)_c on the c-face q [N/m^3], tau = eta (grad u + grad u^T),
+  /// with the discrete operators of the momentum equation and the viscosity of the last step
+  /// (a constant viscosity: eta L u_c, the transposed part of a solenoidal field being zero).
+  double viscous_force_density(int c, Index q) const {
+    if constexpr (constant_viscosity_) {
+      return stencil::diffusion(layout_, viscosity_.eta_const(), c, u_[c], q);
+    } else {
+      return stencil::diffusion(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), c, u_[c], q) +
+             stencil::transposed_stress(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), u_, c, q);
+    }
   }
 
   /// Viscosity at cell centres [Pa s] (constant for Newtonian fluids).
@@ -451,7 +476,8 @@ class IncompressibleFlow {
   std::array<bool, 3> dormant_{};
   double time_ = 0.0;
   long steps_ = 0;
-  double dt_old_ = 0.0;
+  double dt_old_ = 0.0;     // the last step dt_n
+  double dt_before_ = 0.0;  // the step before it, dt_{n-1}
   bool has_old_ = false;
   StepReport report_;
 };

@@ -105,6 +105,7 @@ class Projection {
         cg_(cg) {
     phi_ = grid.make_field();
     div_star_ = grid.make_field();
+    increment_ = grid.make_field();
     if (L.masked()) scratch_ = grid.make_field();
   }
 
@@ -112,6 +113,9 @@ class Projection {
   const Field3<double>& potential() const { return phi_; }
   /// div u* before the last projection [1/s].
   const Field3<double>& divergence_before() const { return div_star_; }
+  /// The pressure increment p^{n+1/2} - p^{n-1/2} of the last pressure-updating projection [Pa].
+  const Field3<double>& pressure_increment() const { return increment_; }
+  Field3<double>& pressure_increment() { return increment_; }
   FftPoissonSolver& poisson() { return poisson_; }
 
   /// Project u (ghosts filled) with step dt [s]; with update_pressure, p += phi - corr div u*
@@ -147,9 +151,14 @@ class Projection {
     }
     if (update_pressure) {
       L.for_cells([&](Index, Index, Index, Index q) {
-        if (!L.is_solid(q)) p[q] += phi_[q] - corr * div_star_[q];
+        if (!L.is_solid(q)) {
+          const double dp = phi_[q] - corr * div_star_[q];
+          increment_[q] = dp;
+          p[q] += dp;
+        }
       });
       ghosts.pressure(p, false);
+      ghosts.pressure(increment_, true);
     }
     return iterations;
   }
@@ -192,7 +201,7 @@ class Projection {
 
   FftPoissonSolver poisson_;
   CgParams cg_;
-  Field3<double> phi_, div_star_, scratch_;
+  Field3<double> phi_, div_star_, increment_, scratch_;
   VecX b_, x_;
 };
 
