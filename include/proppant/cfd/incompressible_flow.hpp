@@ -36,12 +36,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <variant>
 
 #include "proppant/cfd/boundary_conditions.hpp"
+#include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -58,6 +62,7 @@
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
 #include "proppant/core/memory.hpp"
+#include "proppant/io/checkpoint.hpp"
 #include "proppant/rheology/concepts.hpp"
 
 namespace proppant::cfd {
@@ -353,6 +358,31 @@ class IncompressibleFlow {
     return viscosity_.at_cell(layout_.linear(i, j, k));
   }
 
+  // ---- checkpoint (detail/flow_checkpoint.hpp) ----------------------------------------------
+  static std::string checkpoint_kind() {
+    return "proppant::cfd::IncompressibleFlow<" + std::string(Fluid::name()) + ", " +
+           std::string(Turbulence::name()) + ">";
+  }
+  /// Hash of the configuration (grid, face conditions, FlowParams, fluid) a checkpoint must have
+  /// been written with.
+  std::uint64_t configuration_digest() const { return detail::FlowCheckpoint::digest(*this); }
+  /// Append the whole flow state to a checkpoint section (the coupled solver concatenates engines).
+  void save(io::BinaryOut& out) const { detail::FlowCheckpoint::save(*this, out); }
+  /// Replace the whole flow state by what save() wrote (same configuration): the next step is
+  /// bitwise the step the saved run would have taken.
+  void load(io::BinaryIn& in) { detail::FlowCheckpoint::load(*this, in); }
+  /// Write the state to `file` (section "flow"; written to file.tmp and renamed into place).
+  void save(const std::filesystem::path& file) const {
+    io::CheckpointWriter w(file, checkpoint_kind(), configuration_digest());
+    w.section("flow", [&](io::BinaryOut& s) { save(s); });
+    w.commit();
+  }
+  /// Resume from `file`.
+  void load(const std::filesystem::path& file) {
+    io::CheckpointReader r(file, checkpoint_kind(), configuration_digest());
+    r.section("flow", [&](io::BinaryIn& s) { load(s); });
+  }
+
  private:
   // Estimate the bytes the engine will hold and refuse a grid this machine cannot hold (instead
   // of std::bad_alloc or the OOM killer halfway through the constructor).
@@ -389,6 +419,8 @@ class IncompressibleFlow {
     require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
     return p;
   }
+
+  friend struct detail::FlowCheckpoint;
 
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
 

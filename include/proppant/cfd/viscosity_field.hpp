@@ -35,6 +35,7 @@
 #include <limits>
 #include <utility>
 
+#include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
@@ -100,6 +101,30 @@ class ViscosityField {
   const Field3<double>& explicit_part(int c) const { return explicit_[c]; }
   const Field3<double>& cell_field() const { return eta_cell_; }
   const std::array<Field3<double>, 3>& edge_fields() const { return eta_edge_; }
+
+  /// Checkpoint of the shear-dependent state (detail/flow_checkpoint.hpp); nothing when constant.
+  void save(io::BinaryOut& out) const {
+    if constexpr (!constant) {
+      out << eta_max_ << eta_ref_;
+      detail::put_field(out, eta_cell_);
+      for (int c = 0; c < 3; ++c) {
+        detail::put_field(out, eta_edge_[c]);
+        detail::put_field(out, u_prev_[c]);
+        detail::put_field(out, explicit_[c]);
+      }
+    }
+  }
+  void load(io::BinaryIn& in) {
+    if constexpr (!constant) {
+      in >> eta_max_ >> eta_ref_;
+      detail::get_field(in, eta_cell_, "eta");
+      for (int c = 0; c < 3; ++c) {
+        detail::get_field(in, eta_edge_[c], "edge eta");
+        detail::get_field(in, u_prev_[c], "u^{n-1}");
+        detail::get_field(in, explicit_[c], "explicit viscous remainder");
+      }
+    }
+  }
 
   /// The implicit viscous operator R(x)_c at c-face q [Pa s / m^2 * (units of x)].
   double diffusion(const FaceLayout& L, int c, const Field3<double>& x, Index q) const {
