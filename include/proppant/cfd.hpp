@@ -2,6 +2,7 @@
 /// \file
 /// Umbrella header of the cfd layer: MAC grid, box-face conditions, inflow profiles, solid
 /// mask, FFT pressure solver, periodic drives, turbulence slot and the incompressible engine.
+#include "proppant/cfd/advection.hpp"
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
 #include "proppant/cfd/flow_forces.hpp"

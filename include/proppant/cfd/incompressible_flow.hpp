@@ -44,6 +44,7 @@
 #include <utility>
 #include <variant>
 
+#include "proppant/cfd/advection.hpp"
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/drive_control.hpp"
@@ -103,8 +104,10 @@ struct NoForcing {
   void operator()(Flow&, double) const {}
 };
 
-/// The flow engine, composed from a rheology and a turbulence policy.
-template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence>
+/// The flow engine, composed from a rheology, a turbulence and an advection policy
+/// (advection.hpp: CentralAdvection, or TvdAdvection<> for high cell Reynolds numbers).
+template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence,
+          AdvectionScheme Advection = CentralAdvection>
 class IncompressibleFlow {
   using Viscosity = ViscosityField<Fluid, Turbulence>;
   static constexpr bool constant_viscosity_ = Viscosity::constant;
@@ -237,8 +240,7 @@ class IncompressibleFlow {
     const double w_old = has_old_ ? -0.5 * r : 0.0;
     // All explicit terms from u^n before any component is overwritten by its predictor.
     for (int c = 0; c < 3; ++c)
-      if (!dormant_[c])
-        layout_.for_active(c, [&](Index q) { expl_new_[c][q] = -stencil::advection(layout_, u_, c, q); });
+      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c]);
     Field3<double>& rhs = rhs_;
     for (int c = 0; c < 3; ++c) {
       if (dormant_[c]) continue;  // stays exactly at rest (w of a 2D run)
@@ -361,7 +363,7 @@ class IncompressibleFlow {
   // ---- checkpoint (detail/flow_checkpoint.hpp) ----------------------------------------------
   static std::string checkpoint_kind() {
     return "proppant::cfd::IncompressibleFlow<" + std::string(Fluid::name()) + ", " +
-           std::string(Turbulence::name()) + ">";
+           std::string(Turbulence::name()) + ", " + std::string(Advection::name()) + ">";
   }
   /// Hash of the configuration (grid, face conditions, FlowParams, fluid) a checkpoint must have
   /// been written with.

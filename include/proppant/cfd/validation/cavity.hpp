@@ -41,14 +41,17 @@ inline BoxBoundary unit_cavity_boundary(double lid_speed = 1.0) {
 
 /// The unit lid-driven cavity on n x n x 1 cells at Reynolds number re = rho U L / eta (L = 1 m,
 /// U = lid_speed, rho = params.density), Newtonian, at rest.
-inline IncompressibleFlow<rheology::Newtonian> make_unit_cavity(Index n, double re, FlowParams params = {},
-                                                                double lid_speed = 1.0) {
+/// Advection: the advection policy (advection.hpp).
+template <AdvectionScheme Advection = CentralAdvection>
+IncompressibleFlow<rheology::Newtonian, NoTurbulence, Advection> make_unit_cavity(Index n, double re,
+                                                                                  FlowParams params = {},
+                                                                                  double lid_speed = 1.0) {
   if (n < 2 || n % 2 != 0)
     throw_invalid("make_unit_cavity", "n", static_cast<double>(n),
                   "{2, 4, 6, ...} (even, so that x = 0.5 is a face)");
   require_positive("make_unit_cavity", "re", re);
   const MacGrid grid({n, n, 1}, Vec3(1.0, 1.0, 1.0 / static_cast<double>(n)));
-  return IncompressibleFlow<rheology::Newtonian>(
+  return IncompressibleFlow<rheology::Newtonian, NoTurbulence, Advection>(
       grid, unit_cavity_boundary(lid_speed), rheology::Newtonian({params.density * lid_speed / re}), params);
 }
 
