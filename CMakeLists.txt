@@ -45,6 +45,17 @@ target_include_directories(proppant INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(proppant INTERFACE Eigen3::Eigen FFTW3::fftw3)
 
+# Threads inside one run (FlowParams::threads): OpenMP for the flow engine's loops and FFTW's
+# OpenMP library, both from Debian (libgomp, libfftw3-dev). An opt-in target, never exported: our
+# tests and benchmarks link it; a user adds -fopenmp, -lfftw3_omp and -DPROPPANT_FFTW_THREADS.
+find_package(OpenMP COMPONENTS CXX QUIET)
+find_library(PROPPANT_FFTW3_OMP_LIBRARY NAMES fftw3_omp)
+if(OpenMP_CXX_FOUND AND PROPPANT_FFTW3_OMP_LIBRARY)
+  add_library(proppant_openmp INTERFACE)
+  target_link_libraries(proppant_openmp INTERFACE OpenMP::OpenMP_CXX ${PROPPANT_FFTW3_OMP_LIBRARY})
+  target_compile_definitions(proppant_openmp INTERFACE PROPPANT_FFTW_THREADS)
+endif()
+
 # Warnings (as errors) and sanitizers for our own targets only; never exported.
 add_library(proppant_warnings INTERFACE)
 target_compile_options(proppant_warnings INTERFACE

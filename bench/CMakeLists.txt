@@ -6,4 +6,7 @@ foreach(_src IN LISTS _benches)
   string(REPLACE ".bench.cpp" "" _name ${_name})
   add_executable(bench_${_name} ${_src})
   target_link_libraries(bench_${_name} PRIVATE proppant::proppant proppant_warnings benchmark::benchmark_main)
+  if(TARGET proppant_openmp)
+    target_link_libraries(bench_${_name} PRIVATE proppant_openmp)  # FlowParams::threads
+  endif()
 endforeach()

@@ -30,7 +30,7 @@ BENCHMARK(BM_CavityStep)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 // A 3D periodic slot of the given fluid: walls normal to y, a mean-gradient drive, a Poiseuille-like
 // start with a small x-periodic perturbation; `warm_up` steps before timing.
 template <class Fluid>
-static void slot_step(benchmark::State& state, const Fluid& fluid, int warm_up) {
+static void slot_step(benchmark::State& state, const Fluid& fluid, int warm_up, int threads = 1) {
   const Index n = state.range(0);
   const MacGrid grid({n, n, n}, Vec3(1.0, 1.0, 1.0));
   BoxBoundary bc;
@@ -38,6 +38,7 @@ static void slot_step(benchmark::State& state, const Fluid& fluid, int warm_up) 
   FlowParams p;
   p.density = 1.0;
   p.planning = FftPlanning::measure;
+  p.threads = threads;
   IncompressibleFlow flow(grid, bc, fluid, p);
   flow.set_drive(MeanPressureGradient{Vec3(0.08, 0.0, 0.0)});
   flow.set_velocity(
@@ -50,6 +51,18 @@ static void slot_step(benchmark::State& state, const Fluid& fluid, int warm_up) 
 
 static void BM_PeriodicSlotStep(benchmark::State& state) { slot_step(state, rheology::Newtonian({0.01}), 0); }
 BENCHMARK(BM_PeriodicSlotStep)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+// The same Newtonian slot (64^3) on range(1) threads (FlowParams::threads; OpenMP loops + FFTW
+// threads): the speed-up of one run on the machine's cores. Wall time (UseRealTime): CPU time
+// sums the threads.
+static void BM_PeriodicSlotStepThreads(benchmark::State& state) {
+  slot_step(state, rheology::Newtonian({0.01}), 0, static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_PeriodicSlotStepThreads)
+    ->Args({64, 1})
+    ->Args({64, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Past the first (Euler, unextrapolated) step.
 static void BM_PowerLawSlotStep(benchmark::State& state) {

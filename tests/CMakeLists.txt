@@ -26,6 +26,9 @@ foreach(_dir IN LISTS _layer_dirs)
     PROPPANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PROPPANT_TEST_OUTPUT_DIR="${PROPPANT_TEST_OUTPUT_DIR}"
     PROPPANT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  if(_layer STREQUAL "cfd" AND TARGET proppant_openmp)
+    target_link_libraries(test_${_layer} PRIVATE proppant_openmp)  # the threaded-run test
+  endif()
   catch_discover_tests(test_${_layer} TEST_PREFIX "${_layer}: "
                        WORKING_DIRECTORY ${PROPPANT_TEST_OUTPUT_DIR})
 endforeach()

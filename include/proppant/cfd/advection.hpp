@@ -19,8 +19,8 @@
 ///                      boundary value there); periodic axes wrap.
 ///
 /// Policy interface: `static std::string_view name()`, and
-/// `void rate(const FaceLayout&, const VelocityField& u, int c, Field3<double>& out) const`
-/// writing -div(u u_c) [m/s^2] on the active c faces.
+/// `void rate(const FaceLayout&, const VelocityField& u, int c, Field3<double>& out, int threads) const`
+/// writing -div(u u_c) [m/s^2] on the active c faces (on `threads` threads, parallel_loops.hpp).
 
 #include <algorithm>
 #include <array>
@@ -29,6 +29,7 @@
 #include <string_view>
 
 #include "proppant/cfd/face_layout.hpp"
+#include "proppant/cfd/parallel_loops.hpp"
 #include "proppant/cfd/stencils.hpp"
 #include "proppant/core/field.hpp"
 #include "proppant/core/types.hpp"
@@ -40,14 +41,14 @@ template <class A>
 concept AdvectionScheme = requires(const A& a, const FaceLayout& L, const VelocityField& u,
                                    Field3<double>& out) {
   { A::name() } -> std::convertible_to<std::string_view>;
-  a.rate(L, u, 0, out);
+  a.rate(L, u, 0, out, 1);
 };
 
 /// Conservative central advection (the default).
 struct CentralAdvection {
   static constexpr std::string_view name() { return "Central"; }
-  void rate(const FaceLayout& L, const VelocityField& u, int c, Field3<double>& out) const {
-    L.for_active(c, [&](Index q) { out[q] = -stencil::advection(L, u, c, q); });
+  void rate(const FaceLayout& L, const VelocityField& u, int c, Field3<double>& out, int threads) const {
+    parallel_active(L, c, threads, [&](Index q) { out[q] = -stencil::advection(L, u, c, q); });
   }
 };
 
@@ -75,10 +76,10 @@ template <class Limiter = VanLeerLimiter>
 struct TvdAdvection {
   static constexpr std::string_view name() { return Limiter::name(); }
 
-  void rate(const FaceLayout& L, const VelocityField& u, int c, Field3<double>& out) const {
+  void rate(const FaceLayout& L, const VelocityField& u, int c, Field3<double>& out, int threads) const {
     const Field3<double>& uc = u[c];
     const Index sc = L.offset(c);
-    L.for_faces(c, false, [&](Index i, Index j, Index k, Index q) {
+    parallel_faces(L, c, false, threads, [&](Index i, Index j, Index k, Index q) {
       if (L.flag(c, q) != FaceFlag::active) return;
       const std::array<Index, 3> idx{i, j, k};
       double sum = 0.0;

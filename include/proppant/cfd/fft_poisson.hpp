@@ -50,6 +50,18 @@ enum class PoissonAxis {
   dirichlet_neumann
 };
 
+/// Threads of the FFTW plans made from now on (a process-wide FFTW setting). Effective where
+/// FFTW's OpenMP library is linked and PROPPANT_FFTW_THREADS defined (CMake: PROPPANT_OPENMP);
+/// otherwise plans stay serial.
+inline void set_fft_threads(int threads) {
+#if defined(PROPPANT_FFTW_THREADS)
+  static const bool ready = fftw_init_threads() != 0;
+  if (ready) fftw_plan_with_nthreads(threads);
+#else
+  (void)threads;
+#endif
+}
+
 /// How long FFTW may spend planning (FFTW_ESTIMATE or FFTW_MEASURE).
 enum class FftPlanning { estimate, measure };
 

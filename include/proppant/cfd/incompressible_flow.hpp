@@ -54,6 +54,7 @@
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
+#include "proppant/cfd/parallel_loops.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/projection.hpp"
 #include "proppant/cfd/solid_mask.hpp"
@@ -88,6 +89,11 @@ struct FlowParams {
   /// Check the residual of every direct (FFT) Crank-Nicolson solve (a debugging aid; costs one
   /// operator application per component and step).
   bool verify_direct_solves = false;
+  /// Threads of one run: OpenMP on the element-wise stencil loops (advection, predictor,
+  /// projection; parallel_loops.hpp) and FFTW's threads on the FFT solves, [1, 256]. Needs a
+  /// build with OpenMP (CMake PROPPANT_OPENMP, or -fopenmp and FFTW's OpenMP library); results
+  /// equal the serial run's to round-off (the loops bitwise, FFTW's threaded transforms to round-off).
+  int threads = 1;
 };
 
 /// Diagnostics of the last step.
@@ -139,6 +145,8 @@ class IncompressibleFlow {
     ghosts().pressure(p_, false);
     ghosts().velocity_all(u_, 0.0);
     require_balanced_boundary_flux();
+    set_fft_threads(1);
+    projection_.set_threads(params_.threads);
   }
 
   // ---- access -------------------------------------------------------------------------------
@@ -240,7 +248,7 @@ class IncompressibleFlow {
     const double w_old = has_old_ ? -0.5 * r : 0.0;
     // All explicit terms from u^n before any component is overwritten by its predictor.
     for (int c = 0; c < 3; ++c)
-      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c]);
+      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c], params_.threads);
     Field3<double>& rhs = rhs_;
     for (int c = 0; c < 3; ++c) {
       if (dormant_[c]) continue;  // stays exactly at rest (w of a 2D run)
@@ -254,7 +262,7 @@ class IncompressibleFlow {
       // rhs = u^n + dt [AB2(E) + (V - R)^{n+1/2} / rho - grad p / rho + f / rho] + (1 - theta) dt / rho
       // R(u^n)
       const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.explicit_part(c);
-      layout_.for_active(c, [&](Index q) {
+      parallel_active(layout_, c, params_.threads, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
         const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
@@ -419,6 +427,11 @@ class IncompressibleFlow {
     require_positive("IncompressibleFlow", "pressure_tolerance", p.pressure_tolerance);
     require_in_range("IncompressibleFlow", "momentum_max_iterations", p.momentum_max_iterations, 1, 1e9);
     require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
+    require_in_range("IncompressibleFlow", "threads", p.threads, 1, 256);
+    if (p.threads > 1 && !openmp_available())
+      throw_invalid("IncompressibleFlow", "threads", p.threads,
+                    "{1} (this build has no OpenMP: build with -fopenmp)");
+    set_fft_threads(p.threads);  // for the plans the members below make; reset after construction
     return p;
   }
 

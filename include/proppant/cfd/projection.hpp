@@ -24,6 +24,7 @@
 #include "proppant/cfd/fft_poisson.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
+#include "proppant/cfd/parallel_loops.hpp"
 #include "proppant/cfd/stencils.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
@@ -117,6 +118,8 @@ class Projection {
   const Field3<double>& pressure_increment() const { return increment_; }
   Field3<double>& pressure_increment() { return increment_; }
   FftPoissonSolver& poisson() { return poisson_; }
+  /// Threads of the element-wise loops (parallel_loops.hpp).
+  void set_threads(int threads) { threads_ = threads; }
 
   /// Project u (ghosts filled) with step dt [s]; with update_pressure, p += phi - corr div u*
   /// (corr = eta / 2 for a constant viscosity, else 0). Returns the Krylov iterations (0: FFT).
@@ -127,7 +130,8 @@ class Projection {
     double* f = poisson_.data();
     const Index nx = L.n(0), ny = L.n(1);
     const double scale = rho / dt;
-    L.for_cells([&](Index i, Index j, Index k, Index q) {
+    const int threads = threads_;
+    parallel_cells(L, threads, [&](Index i, Index j, Index k, Index q) {
       const double d = L.is_solid(q) ? 0.0 : stencil::divergence(L, u, q);
       div_star_[q] = d;
       f[i + nx * (j + ny * k)] = scale * d;
@@ -138,19 +142,20 @@ class Projection {
     } else {
       poisson_.solve();
     }
-    L.for_cells([&](Index i, Index j, Index k, Index) { phi_(i, j, k) = f[i + nx * (j + ny * k)]; });
+    parallel_cells(L, threads,
+                   [&](Index i, Index j, Index k, Index) { phi_(i, j, k) = f[i + nx * (j + ny * k)]; });
     ghosts.pressure(phi_, true);
     for (int c = 0; c < 3; ++c) {
       const double coef = dt / (rho * L.h(c));
       const Index sc = L.offset(c);
       Field3<double>& uc = u[c];
-      L.for_faces(c, false, [&](Index, Index, Index, Index q) {
+      parallel_faces(L, c, false, threads, [&](Index, Index, Index, Index q) {
         const auto fl = L.flag(c, q);
         if (fl == FaceFlag::active || fl == FaceFlag::outflow) uc[q] -= coef * (phi_[q] - phi_[q - sc]);
       });
     }
     if (update_pressure) {
-      L.for_cells([&](Index, Index, Index, Index q) {
+      parallel_cells(L, threads, [&](Index, Index, Index, Index q) {
         if (!L.is_solid(q)) {
           const double dp = phi_[q] - corr * div_star_[q];
           increment_[q] = dp;
@@ -202,6 +207,7 @@ class Projection {
   FftPoissonSolver poisson_;
   CgParams cg_;
   Field3<double> phi_, div_star_, increment_, scratch_;
+  int threads_ = 1;
   VecX b_, x_;
 };
 
