@@ -36,11 +36,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <variant>
 
+#include "proppant/cfd/advection.hpp"
 #include "proppant/cfd/boundary_conditions.hpp"
+#include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -48,6 +54,7 @@
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
+#include "proppant/cfd/parallel_loops.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/projection.hpp"
 #include "proppant/cfd/solid_mask.hpp"
@@ -56,16 +63,17 @@
 #include "proppant/cfd/viscosity_field.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
+#include "proppant/core/memory.hpp"
+#include "proppant/io/checkpoint.hpp"
 #include "proppant/rheology/concepts.hpp"
 
 namespace proppant::cfd {
 
 /// Runtime parameters of the flow engine.
 struct FlowParams {
-  double density = 1000.0;       ///< rho [kg/m^3], > 0 (water)
-  double cfl = 0.5;              ///< target Courant number of the adaptive step, (0, cfl_limit]
-  double cfl_limit = 1.0;        ///< monitor: a step above this Courant number is unstable
-  double viscous_number = 0.25;  ///< limit on rho h^2 / (d eta) for the explicit transposed stress
+  double density = 1000.0;  ///< rho [kg/m^3], > 0 (water)
+  double cfl = 0.5;         ///< target Courant number of the adaptive step, (0, cfl_limit]
+  double cfl_limit = 1.0;   ///< monitor: a step above this Courant number is unstable
   double max_time_step = std::numeric_limits<double>::infinity();  ///< upper bound on dt [s]
   double momentum_tolerance = 1e-12;             ///< relative residual of the Crank-Nicolson solves
   int momentum_max_iterations = 5000;            ///< iteration cap of the Crank-Nicolson solves
@@ -75,6 +83,17 @@ struct FlowParams {
   /// Solve the Crank-Nicolson systems with the direct FFT solver where the conditions allow it
   /// (constant viscosity, no mask, no outflow face normal to the component); CG otherwise.
   bool direct_momentum_solve = true;
+  /// Implicit/explicit split of a shear-dependent viscosity (viscosity_field.hpp): local (2 D,
+  /// conjugate gradients, any contrast) or constant (2 max(eta) L, FFT; mild contrasts only).
+  ViscousSplitting viscous_splitting = ViscousSplitting::local;
+  /// Check the residual of every direct (FFT) Crank-Nicolson solve (a debugging aid; costs one
+  /// operator application per component and step).
+  bool verify_direct_solves = false;
+  /// Threads of one run: OpenMP on the element-wise stencil loops (advection, predictor,
+  /// projection; parallel_loops.hpp) and FFTW's threads on the FFT solves, [1, 256]. Needs a
+  /// build with OpenMP (CMake PROPPANT_OPENMP, or -fopenmp and FFTW's OpenMP library); results
+  /// equal the serial run's to round-off (the loops bitwise, FFTW's threaded transforms to round-off).
+  int threads = 1;
 };
 
 /// Diagnostics of the last step.
@@ -91,8 +110,10 @@ struct NoForcing {
   void operator()(Flow&, double) const {}
 };
 
-/// The flow engine, composed from a rheology and a turbulence policy.
-template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence>
+/// The flow engine, composed from a rheology, a turbulence and an advection policy
+/// (advection.hpp: CentralAdvection, or TvdAdvection<> for high cell Reynolds numbers).
+template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence,
+          AdvectionScheme Advection = CentralAdvection>
 class IncompressibleFlow {
   using Viscosity = ViscosityField<Fluid, Turbulence>;
   static constexpr bool constant_viscosity_ = Viscosity::constant;
@@ -102,15 +123,16 @@ class IncompressibleFlow {
 
   IncompressibleFlow(const MacGrid& grid, BoxBoundary boundary, Fluid fluid, Params params = {},
                      SolidMask mask = {}, Turbulence turbulence = {})
-      : grid_(grid),
+      : grid_(memory_checked(grid, mask)),
         bc_(validated(std::move(boundary))),
         params_(validated(params)),
         mask_(std::move(mask)),
         layout_(grid_, bc_, mask_),
-        viscosity_(grid_, std::move(fluid), std::move(turbulence)),
+        viscosity_(grid_, std::move(fluid), std::move(turbulence), params_.viscous_splitting),
         projection_(grid_, bc_, layout_, params_.planning,
                     CgParams{params_.pressure_tolerance, params_.pressure_max_iterations}),
-        momentum_(grid_, layout_, constant_viscosity_ && !layout_.masked() && params_.direct_momentum_solve,
+        momentum_(grid_, layout_,
+                  viscosity_.implicit_is_constant() && !layout_.masked() && params_.direct_momentum_solve,
                   params_.planning, CgParams{params_.momentum_tolerance, params_.momentum_max_iterations}) {
     for (int c = 0; c < 3; ++c) {
       u_[c] = grid_.make_field();
@@ -122,6 +144,9 @@ class IncompressibleFlow {
     rhs_ = grid_.make_field();
     ghosts().pressure(p_, false);
     ghosts().velocity_all(u_, 0.0);
+    require_balanced_boundary_flux();
+    set_fft_threads(1);
+    projection_.set_threads(params_.threads);
   }
 
   // ---- access -------------------------------------------------------------------------------
@@ -169,16 +194,12 @@ class IncompressibleFlow {
   }
 
   // ---- stepping -----------------------------------------------------------------------------
-  /// The adaptive step from the CFL and viscous limits [s].
+  /// The adaptive step from the Courant limit [s] (the viscous term is split so that it sets no
+  /// limit, whatever the viscosity contrast: viscosity_field.hpp).
   double stable_time_step() const {
     const double rate = advective_rate(layout_, bc_, drive_, u_);
     double dt = params_.max_time_step;
     if (rate > 0.0) dt = std::min(dt, params_.cfl / rate);
-    if (!constant_viscosity_ && viscosity_.range() > 0.0) {
-      double inv_h2 = 0.0;
-      for (int a = 0; a < 3; ++a) inv_h2 += 1.0 / (layout_.h(a) * layout_.h(a));
-      dt = std::min(dt, params_.viscous_number * params_.density / (viscosity_.range() * inv_h2));
-    }
     if (!std::isfinite(dt))
       throw InvalidParameter(
           "IncompressibleFlow: no finite stable time step (fluid at rest, constant viscosity); set "
@@ -220,7 +241,7 @@ class IncompressibleFlow {
 
     gh.velocity_all(u_, time_, false);  // keep the projected outlet velocities
     update_dormant();
-    // eta^{n+1/2} and the transposed stress at t^{n+1/2} (shear-dependent viscosity only).
+    // eta^{n+1/2} and the explicit viscous remainder at t^{n+1/2} (shear-dependent viscosity only).
     if constexpr (!constant_viscosity_)
       viscosity_.midstep(layout_, gh, u_, dt, dt_old_, has_old_, rho, dormant_);
 
@@ -230,8 +251,7 @@ class IncompressibleFlow {
     const double w_old = has_old_ ? -0.5 * r : 0.0;
     // All explicit terms from u^n before any component is overwritten by its predictor.
     for (int c = 0; c < 3; ++c)
-      if (!dormant_[c])
-        layout_.for_active(c, [&](Index q) { expl_new_[c][q] = -stencil::advection(layout_, u_, c, q); });
+      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c], params_.threads);
     Field3<double>& rhs = rhs_;
     for (int c = 0; c < 3; ++c) {
       if (dormant_[c]) continue;  // stays exactly at rest (w of a 2D run)
@@ -242,9 +262,10 @@ class IncompressibleFlow {
       const Field3<double>& uc = u_[c];
       const Field3<double>& fc = force_[c];
       const Index sc = layout_.offset(c);
-      // rhs = u^n + dt [AB2(E) + T^{n+1/2} - grad p / rho + f / rho] + (1 - theta) dt / rho D(u^n)
-      const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.transposed_stress(c);
-      layout_.for_active(c, [&](Index q) {
+      // rhs = u^n + dt [AB2(E) + (V - R)^{n+1/2} / rho - grad p / rho + f / rho] + (1 - theta) dt / rho
+      // R(u^n)
+      const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.explicit_part(c);
+      parallel_active(layout_, c, params_.threads, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
         const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
@@ -253,8 +274,8 @@ class IncompressibleFlow {
       });
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
       if (momentum_.direct(c)) {
-        momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.eta_const(),
-                               t_new, u_[c]);
+        momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.implicit_eta(),
+                               t_new, u_[c], params_.verify_direct_solves);
       } else {
         report_.momentum_iterations +=
             momentum_.solve_iterative(layout_, gh, viscosity_, c, rhs, theta * dt / rho, t_new, u_[c]);
@@ -262,6 +283,7 @@ class IncompressibleFlow {
       gh.predict_open_faces(c, u_[c], p_, dt / params_.density / layout_.h(c));
     }
     std::swap(expl_old_, expl_new_);
+    dt_before_ = has_old_ ? dt_old_ : 0.0;
     dt_old_ = dt;
     has_old_ = true;
   }
@@ -320,12 +342,80 @@ class IncompressibleFlow {
     return v;
   }
 
+  /// Pressure at cell (i, j, k) at time() [Pa]: p^{n+1/2} extrapolated linearly in time with the
+  /// last increment, p^{n+1/2} + dt_n / (dt_n + dt_{n-1}) (p^{n+1/2} - p^{n-1/2}); after one step
+  /// only p^{1/2}.
+  double cell_pressure(Index i, Index j, Index k) const {
+    return pressure_at_linear(layout_.linear(i, j, k));
+  }
+  /// The same at a linear cell index (ghost cells included: their ghost rule applies).
+  double pressure_at_linear(Index q) const {
+    if (steps_ < 2) return p_[q];
+    return p_[q] + dt_old_ / (dt_old_ + dt_before_) * projection_.pressure_increment()[q];
+  }
+
+  /// The viscous force density (div tau)_c on the c-face q [N/m^3], tau = eta (grad u + grad u^T),
+  /// with the discrete operators of the momentum equation and the viscosity of the last step
+  /// (a constant viscosity: eta L u_c, the transposed part of a solenoidal field being zero).
+  double viscous_force_density(int c, Index q) const {
+    if constexpr (constant_viscosity_) {
+      return stencil::diffusion(layout_, viscosity_.eta_const(), c, u_[c], q);
+    } else {
+      return stencil::diffusion(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), c, u_[c], q) +
+             stencil::transposed_stress(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), u_, c, q);
+    }
+  }
+
   /// Viscosity at cell centres [Pa s] (constant for Newtonian fluids).
   double cell_viscosity(Index i, Index j, Index k) const {
     return viscosity_.at_cell(layout_.linear(i, j, k));
   }
 
+  // ---- checkpoint (detail/flow_checkpoint.hpp) ----------------------------------------------
+  static std::string checkpoint_kind() {
+    return "proppant::cfd::IncompressibleFlow<" + std::string(Fluid::name()) + ", " +
+           std::string(Turbulence::name()) + ", " + std::string(Advection::name()) + ">";
+  }
+  /// Hash of the configuration (grid, face conditions, FlowParams, fluid) a checkpoint must have
+  /// been written with.
+  std::uint64_t configuration_digest() const { return detail::FlowCheckpoint::digest(*this); }
+  /// Append the whole flow state to a checkpoint section (the coupled solver concatenates engines).
+  void save(io::BinaryOut& out) const { detail::FlowCheckpoint::save(*this, out); }
+  /// Replace the whole flow state by what save() wrote (same configuration): the next step is
+  /// bitwise the step the saved run would have taken.
+  void load(io::BinaryIn& in) { detail::FlowCheckpoint::load(*this, in); }
+  /// Write the state to `file` (section "flow"; written to file.tmp and renamed into place).
+  void save(const std::filesystem::path& file) const {
+    io::CheckpointWriter w(file, checkpoint_kind(), configuration_digest());
+    w.section("flow", [&](io::BinaryOut& s) { save(s); });
+    w.commit();
+  }
+  /// Resume from `file`.
+  void load(const std::filesystem::path& file) {
+    io::CheckpointReader r(file, checkpoint_kind(), configuration_digest());
+    r.section("flow", [&](io::BinaryIn& s) { load(s); });
+  }
+
  private:
+  // Estimate the bytes the engine will hold and refuse a grid this machine cannot hold (instead
+  // of std::bad_alloc or the OOM killer halfway through the constructor).
+  static const MacGrid& memory_checked(const MacGrid& g, const SolidMask& mask) {
+    const double n0 = static_cast<double>(g.cells(0)), n1 = static_cast<double>(g.cells(1)),
+                 n2 = static_cast<double>(g.cells(2));
+    const double storage = (n0 + 3.0) * (n1 + 3.0) * (n2 + 3.0);  // a field: n + 1 values + 2 ghosts per axis
+    const double cells = n0 * n1 * n2;
+    const bool masked = mask.any();
+    // u, force, two AB2 terms (3 each), p, rhs, phi, div u*, one solver scratch (+ masked scratch);
+    // shear-dependent: eta at cells and edges, gamma^2 work, u^{n-1}, the explicit remainder.
+    const double fields = 18.0 + (masked ? 1.0 : 0.0) + (constant_viscosity_ ? 0.0 : 14.0);
+    // FFT buffers (pressure + three Helmholtz), Krylov vectors, face flags and solid flags.
+    const double bytes = 8.0 * (fields * storage + 4.0 * cells + 6.0 * cells) + 4.0 * storage;
+    std::ostringstream what;
+    what << "a " << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2) << " grid";
+    require_memory("IncompressibleFlow", what.str(), bytes);
+    return g;
+  }
+
   static BoxBoundary validated(BoxBoundary bc) {
     bc.validate();
     return bc;
@@ -334,15 +424,67 @@ class IncompressibleFlow {
     require_positive("IncompressibleFlow", "density", p.density);
     require_positive("IncompressibleFlow", "cfl_limit", p.cfl_limit);
     require_in_range("IncompressibleFlow", "cfl", p.cfl, 0.0, p.cfl_limit, Bound::open);
-    require_positive("IncompressibleFlow", "viscous_number", p.viscous_number);
     if (!(p.max_time_step > 0.0))
       throw_invalid("IncompressibleFlow", "max_time_step", p.max_time_step, "(0, inf]");
     require_positive("IncompressibleFlow", "momentum_tolerance", p.momentum_tolerance);
     require_positive("IncompressibleFlow", "pressure_tolerance", p.pressure_tolerance);
+    require_in_range("IncompressibleFlow", "momentum_max_iterations", p.momentum_max_iterations, 1, 1e9);
+    require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
+    require_in_range("IncompressibleFlow", "threads", p.threads, 1, 256);
+    if (p.threads > 1 && !openmp_available())
+      throw_invalid("IncompressibleFlow", "threads", p.threads,
+                    "{1} (this build has no OpenMP: build with -fopenmp)");
+    set_fft_threads(p.threads);  // for the plans the members below make; reset after construction
     return p;
   }
 
+  friend struct detail::FlowCheckpoint;
+
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
+
+  // Without an open face the projection is a pure-Neumann problem that can only remove a
+  // solenoidal part: a net boundary inflow would be dropped silently. Refuse it (boundary values
+  // at t = 0; a time-dependent Inflow must keep its flux balanced itself).
+  void require_balanced_boundary_flux() const {
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < 2; ++s)
+        if (layout_.open(a, s)) return;
+    std::array<double, 6> flux{};  // inflow through each face [m^3/s]
+    double total = 0.0, scale = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      if (layout_.periodic(a)) continue;
+      const int b = (a + 1) % 3, d = (a + 2) % 3;
+      const double area = layout_.h(b) * layout_.h(d);
+      for (int s = 0; s < 2; ++s) {
+        double q_face = 0.0;
+        for (Index jb = 0; jb < layout_.n(b); ++jb)
+          for (Index jd = 0; jd < layout_.n(d); ++jd) {
+            std::array<Index, 3> idx{};
+            idx[b] = jb;
+            idx[d] = jd;
+            idx[a] = s == 0 ? 0 : layout_.n(a) - 1;
+            const Index cell = layout_.linear(idx[0], idx[1], idx[2]);
+            if (layout_.is_solid(cell)) continue;  // a face closed by the solid carries nothing
+            const Index q = s == 0 ? cell : cell + layout_.stride(a);
+            q_face += u_[a][q] * area;
+          }
+        flux[static_cast<std::size_t>(2 * a + s)] = s == 0 ? q_face : -q_face;
+        total += flux[static_cast<std::size_t>(2 * a + s)];
+        scale += std::abs(q_face);
+      }
+    }
+    if (std::abs(total) <= 1e-10 * scale) return;
+    std::ostringstream os;
+    os << "IncompressibleFlow: the boundary fluxes do not balance and no face is open (Outflow or "
+          "ConstantPressure): net inflow "
+       << total << " m^3/s (inflow per face:";
+    for (int f = 0; f < 6; ++f)
+      if (!layout_.periodic(f / 2))
+        os << " " << face_name(static_cast<Face>(f)) << " " << flux[static_cast<std::size_t>(f)];
+    os << " m^3/s); the projection would drop it. Balance the inflow, leak and wall velocities, or "
+          "open a face";
+    throw InvalidParameter(os.str());
+  }
 
   // The first adaptive step of a shear-dependent fluid needs eta from the initial field.
   void prime_viscosity() {
@@ -384,7 +526,8 @@ class IncompressibleFlow {
   std::array<bool, 3> dormant_{};
   double time_ = 0.0;
   long steps_ = 0;
-  double dt_old_ = 0.0;
+  double dt_old_ = 0.0;     // the last step dt_n
+  double dt_before_ = 0.0;  // the step before it, dt_{n-1}
   bool has_old_ = false;
   StepReport report_;
 };
