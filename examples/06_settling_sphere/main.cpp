@@ -59,6 +59,7 @@ TenCateCase ten_cate(const std::string& name) {
 template <class Scheme>
 int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::filesystem::path& out,
              bool plot) {
+  constexpr double tau_p_fraction = 0.1;
   using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, Scheme, geometry::Box>;
   const double d = 0.015, h = d / cells_per_d;
   const auto cells = [&](double length) { return static_cast<Index>(std::lround(length / h)); };
@@ -68,7 +69,11 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
                      {geometry::BoxAxis::walls, geometry::BoxAxis::walls, geometry::BoxAxis::walls}});
   typename Solver::Params p;
   p.flow.density = tc.fluid_density;
-  p.flow.max_time_step = 0.25 * h / tc.terminal_velocity;  // the sphere moves a quarter cell per step
+  // The sphere moves at most a quarter cell per step, and the step resolves the particle's
+  // response time tau_p = rho_p D^2 / (18 mu) (the fluid force is held one step behind the
+  // particle: explicit coupling, stable and smooth for dt <~ tau_p / 10).
+  const double tau_p = 1120.0 * d * d / (18.0 * tc.viscosity);
+  p.flow.max_time_step = std::min(0.25 * h / tc.terminal_velocity, tau_p_fraction * tau_p);
   p.dem.time_step = 1e-4;
   dem::Material nylon;
   nylon.density = 1120.0;

@@ -70,9 +70,9 @@ TEST_CASE(
   // K = 4.292 at phi = 0.125; the Sangani & Acrivos series agrees within 1e-3.
   const double phi = 0.125, zick_homsy = 4.292;
   CHECK_THAT(sangani_acrivos_k(phi), WithinRel(zick_homsy, 1e-3));
-  // n = 24: a/h = 7.4, D/h = 14.9. Measured K = 4.392 (dt = 0.02, nu dt/a^2 = 0.21) and 4.395
-  // (dt = 0.005): +2.3 % and dt-independent to 0.1 %. The feedback forcing needs a few viscous
-  // times L^2/nu to settle: force / (G L^3) = 0.99984 at t = 3 and 1.00000 at t = 6.
+  // n = 24: a/h = 7.4, D/h = 14.9. Measured K = 4.393 (dt = 0.02, nu dt/a^2 = 0.21) and 4.396
+  // (dt = 0.005): +2.4 % and dt-independent to 0.1 %. The carried (integral) part of the forcing
+  // needs a few viscous times L^2/nu to settle; the direct passes act within each step.
   const auto [k_long, f_long] = array_drag<coupling::DirectForcing<>>(24, phi, 0.02, 6.0);
   const auto [k_short, f_short] = array_drag<coupling::DirectForcing<>>(24, phi, 0.005, 3.0);
   INFO("K = " << k_long << " (dt 0.02), " << k_short << " (dt 0.005); Zick & Homsy " << zick_homsy);

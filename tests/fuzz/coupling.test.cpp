@@ -36,8 +36,8 @@ TEST_CASE("Fuzz: invalid CouplingInterval parameters are rejected, naming the pa
 TEST_CASE("Fuzz: invalid DirectForcing parameters are rejected, naming the parameter", "[fuzz][coupling]") {
   ParamFuzz<DirectForcingParams> fuzz("DirectForcing", {});
   fuzz.in_range("retraction", &DirectForcingParams::retraction, 0.0, 1.0)
-      .in_range("feedback_gain", &DirectForcingParams::feedback_gain, 0.0, 2.0)
-      .invalid_values("feedback_gain", &DirectForcingParams::feedback_gain, {0.0, 2.0});
+      .in_range("forcing_iterations", &DirectForcingParams::forcing_iterations, 1.0, 20.0)
+      .invalid_values("forcing_iterations", &DirectForcingParams::forcing_iterations, {0.0, -1.0, 21.0});
   fuzz.run([](const DirectForcingParams& p) { (void)DirectForcing<>(p); });
 }
 

@@ -7,30 +7,34 @@
 ///
 /// Markers: coupling/lagrangian_markers.hpp (N about one per h^2, retraction r_d = 0.3 cells,
 /// volume Delta V each); kernel: coupling/delta_kernel.hpp (default Roma-Peskin-Berger 3-point).
-/// The forcing enters the flow through the engine's body-force hook, in the predictor of the
-/// next step, and is built by feedback: after each flow step the slip at every marker,
-/// U_d - U_l with U_d = v_p + omega_p x (X_l - x_p) and U_l = sum_x u(x) delta_h(x - X_l) h^3,
-/// is added to the marker's forcing (per unit mass), F_l <- F_l + gain (U_d - U_l) / dt, and the
-/// forcing is spread back, f(x) = rho_f sum_l F_l delta_h(x - X_l) Delta V_l [N/m^3]. At a
-/// steady state U_l = U_d exactly, whatever dt: the constraint does not leak with the step
-/// (the fictitious-domain's measured failure, docs/coupling.md). This is the integral
-/// ("feedback", Goldstein, Handler & Sirovich 1993) form of Uhlmann's direct forcing, with the
-/// forcing lagged by one step: the engine solves the predictor internally, so the forcing of
-/// the same step (Uhlmann's explicit estimate, multi-direct forcing of Luo et al. 2007 and
-/// Breugem 2012) needs the flow engine's per-step forcing hook (issue 9), not on main yet.
-/// The lag makes transients first order in dt; the steady state is exact.
-/// Hydrodynamic force and torque (Kempe & Froehlich eq. 16-17), with the forcing the fluid felt
-/// during the last step:
-///   F_h = -rho_f sum_l F_l Delta V_l + d/dt (rho_f sum_cv f u V),
-///   T_h = -rho_f sum_l r_l x F_l Delta V_l + d/dt (rho_f sum_cv f r x u V),
-/// the inner integrals over the particle's MAC control volumes with the overlap fraction f
-/// (coupling/solid_fraction.hpp), per staggered component.
-/// Markers whose support reaches a wall face are switched off (Kempe & Froehlich).
+///
+/// One fluid step (the DEM has already moved the particles to t^{n+1} with the held force):
+///   1. predictor u* of the flow engine (AB2/CN with -grad p^{n-1/2}, no forcing);
+///   2. multi-direct forcing on u* (Luo et al. 2007, Breugem 2012), inside the step through
+///      the engine's forcing hook (flow.step(dt, forcing)), for m = 1..N_s:
+///        U_l = sum_x u(x) delta_h(x - X_l) h^3 at every marker of every particle,
+///        F_l += (U_d - U_l) / dt,  U_d = v_p + omega_p x (X_l - x_p),
+///        u(x) += dt sum_l dF_l delta_h(x - X_l) Delta V_l  (all particles' markers at once);
+///   3. the step's only projection (the FFT Poisson solve), with the pressure update;
+///   4. hydrodynamic force and torque (Kempe & Froehlich 2012 eq. 16-17; Breugem 2012 eq. 13-14),
+///        F_h = -rho_f sum_l F_l Delta V_l + rho_f [sum_cv f u V]^{n+1}_{n} / dt,
+///        T_h = -rho_f sum_l r_l x F_l Delta V_l + rho_f [sum_cv f r x u V]^{n+1}_{n} / dt,
+///      the inner integrals over the particle's MAC control volumes with the overlap fraction
+///      f (coupling/solid_fraction.hpp), per staggered component, held by the DEM over the next
+///      sub-steps (rho_p V_p dv/dt = F_h + (rho_p - rho_f) V_p g + contacts: the solver adds
+///      the buoyancy -rho_f V_p g). The fluid inside the particle is integrated, not replaced by
+///      the rigid-body approximation int u dV = V_p v_p of Uhlmann (2005), whose update divides
+///      by rho_p - rho_f and fails near density ratio 1 (tests/coupling/settling.test.cpp).
+/// The forcing of a step is built from that step's own u*, so the constraint U_l = U_d holds
+/// up to the projection's correction, at any dt (the fictitious-domain's measured leak is
+/// absent: docs/coupling.md). Markers whose support reaches a wall face are switched off
+/// (Kempe & Froehlich).
 /// Units: SI.
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -49,7 +53,7 @@ namespace proppant::coupling {
 
 struct DirectForcingParams {
   double retraction = 0.3;         ///< r_d: markers at R - r_d h [cells], [0, 1] (Breugem 2012)
-  double feedback_gain = 1.0;      ///< fraction of the marker slip corrected per step, (0, 2)
+  int forcing_iterations = 2;      ///< N_s multi-direct forcing passes per step, [1, 20] (Breugem 2012)
   SolidFractionParams fraction{};  ///< overlap for the inner-fluid integral
 };
 
@@ -61,8 +65,7 @@ struct DirectForcing final {
 
   explicit DirectForcing(Params params = {}) : params_(params) {
     require_in_range("DirectForcing", "retraction", params_.retraction, 0.0, 1.0);
-    require_in_range("DirectForcing", "feedback_gain", params_.feedback_gain, 0.0, 2.0, Bound::open,
-                     Bound::open);
+    require_in_range("DirectForcing", "forcing_iterations", params_.forcing_iterations, 1, 20);
     require_in_range("DirectForcing", "fraction.subdivision_levels", params_.fraction.subdivision_levels, 0,
                      8);
   }
@@ -76,63 +79,76 @@ struct DirectForcing final {
       periodic_ = {bc.periodic(0), bc.periodic(1), bc.periodic(2)};
       fraction_.emplace(g, periodic_, params_.fraction);
     }
-    const double h = g.spacing(0), vol = h * h * h;
+    const double h = g.spacing(0);
     const double rho = flow.params().density;
     const std::size_t n = p.position.size();
-    // Forcing state per particle, carried by id.
+    // Per particle, carried by id: the inner momentum at t^n (or, for a new particle, from u^n).
     std::vector<State> next(n);
+    std::vector<const MarkerShell*> shells(n);
     for (std::size_t i = 0; i < n; ++i) {
+      shells[i] = &shell_for(p.radius[i], h);
       const State* old = find(p.id[i]);
-      next[i] = old ? *old : fresh(p, i, flow, h, rho, vol);
+      next[i] = old ? *old : fresh(p, i, flow);
+      if (next[i].forcing.size() != shells[i]->direction.size())
+        next[i].forcing.assign(shells[i]->direction.size(), Vec3::Zero());
+      next[i].delta.assign(shells[i]->direction.size(), Vec3::Zero());
     }
-    // The force the fluid felt during this step is the one spread before it.
-    std::vector<Vec3> f_felt(n), t_felt(n);
+    // Active markers (position, target velocity), flattened over all particles.
+    markers_.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      f_felt[i] = next[i].total_force;
-      t_felt[i] = next[i].total_torque;
-    }
-    flow.step(dt);
-    for (int c = 0; c < 3; ++c) flow.body_force(c).fill(0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      State& s = next[i];
-      const MarkerShell& shell = shell_for(p.radius[i], h);
+      const MarkerShell& shell = *shells[i];
       const Vec3 x = p.position[i], v = p.velocity[i], w = p.angular_velocity[i];
-      Vec3 ft = Vec3::Zero(), tt = Vec3::Zero();
       for (std::size_t l = 0; l < shell.direction.size(); ++l) {
         const Vec3 arm = shell.marker_radius * shell.direction[l];
         const Vec3 X = x + arm;
         if (!active(g, X)) continue;
-        const Vec3 ud = v + w.cross(arm);
-        for (int c = 0; c < 3; ++c) {
-          double ul = 0.0;
-          const auto& u = flow.velocity(c);
-          detail::for_stencil<Kernel>(g, periodic_, c, X, [&](Index q, double wt, bool) { ul += wt * u[q]; });
-          s.forcing[l][c] += params_.feedback_gain * (ud[c] - ul) / dt;
-          const double fc = rho * s.forcing[l][c] * shell.marker_volume;  // force on the fluid [N]
-          auto& bf = flow.body_force(c);
-          detail::for_stencil<Kernel>(g, periodic_, c, X, [&](Index q, double wt, bool write) {
-            if (write) bf[q] += fc * wt / vol;
-          });
+        markers_.push_back({i, l, X, v + w.cross(arm), shell.marker_volume});
+      }
+    }
+    // The forcing carried from the previous step enters the predictor as a body force (inside
+    // the Crank-Nicolson solve, so that it is diffused with the flow); the N_s direct passes
+    // then correct the slip left on this step's u* and are added to the carried forcing.
+    for (int c = 0; c < 3; ++c) flow.body_force(c).fill(0.0);
+    for (const Marker& mk : markers_) spread_force(flow, mk, rho * next[mk.particle].forcing[mk.index]);
+    flow.step(dt, [&](Flow& f, double step) {
+      slip_.assign(markers_.size(), Vec3::Zero());
+      for (int m = 0; m < params_.forcing_iterations; ++m) {
+        // Interpolate every marker from the current field, then spread all increments.
+        for (std::size_t k = 0; k < markers_.size(); ++k) {
+          const Marker& mk = markers_[k];
+          for (int c = 0; c < 3; ++c) {
+            double ul = 0.0;
+            const auto& u = f.velocity(c);
+            detail::for_stencil<Kernel>(g, periodic_, c, mk.X,
+                                        [&](Index q, double wt, bool) { ul += wt * u[q]; });
+            slip_[k][c] = (mk.target[c] - ul) / step;
+          }
         }
-        const Vec3 fl = rho * s.forcing[l] * shell.marker_volume;
+        for (std::size_t k = 0; k < markers_.size(); ++k) {
+          const Marker& mk = markers_[k];
+          next[mk.particle].delta[mk.index] += slip_[k];
+          spread(f, mk, step * slip_[k]);
+        }
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      State& s = next[i];
+      const MarkerShell& shell = *shells[i];
+      Vec3 ft = Vec3::Zero(), tt = Vec3::Zero();
+      for (std::size_t l = 0; l < shell.direction.size(); ++l) {
+        // Force on the fluid during this step [N]: the carried forcing and the direct passes.
+        const Vec3 fl = rho * (s.forcing[l] + s.delta[l]) * shell.marker_volume;
         ft += fl;
-        tt += arm.cross(fl);
+        tt += (shell.marker_radius * shell.direction[l]).cross(fl);
+        s.forcing[l] += s.delta[l];
       }
       s.total_force = ft;
       s.total_torque = tt;
       // Inner fluid (Kempe & Froehlich): momentum of the fluid inside the particle at t^{n+1}.
-      fraction_->cover(p.position[i], p.radius[i], cover_);
       Vec3 lin = Vec3::Zero(), ang = Vec3::Zero();
-      for (int c = 0; c < 3; ++c) {
-        const auto& u = flow.velocity(c);
-        for (const auto& e : cover_.at[static_cast<std::size_t>(c)]) {
-          const double m = rho * e.fraction * u[e.q] * vol;
-          lin[c] += m;
-          ang += e.arm.cross(Vec3::Unit(c) * m);
-        }
-      }
-      p.external_force[i] = -f_felt[i] + (lin - s.inner_lin) / dt;
-      p.external_torque[i] = -t_felt[i] + (ang - s.inner_ang) / dt;
+      inner(flow, p.position[i], p.radius[i], lin, ang);
+      p.external_force[i] = -ft + (lin - s.inner_lin) / dt;
+      p.external_torque[i] = -tt + (ang - s.inner_ang) / dt;
       s.inner_lin = lin;
       s.inner_ang = ang;
       s.id = p.id[i];
@@ -141,8 +157,7 @@ struct DirectForcing final {
     states_ = std::move(next);
   }
 
-  /// Largest marker slip |U_d - U_l| / max(|U_d|, scale) of the last step is not kept; this
-  /// returns the forcing of particle id's markers (per unit mass, [m/s^2]) for tests.
+  /// The forcing F_l of particle id's markers in the last step (per unit mass, [m/s^2]).
   const std::vector<Vec3>* marker_forcing(std::uint64_t id) const {
     const State* s = find(id);
     return s ? &s->forcing : nullptr;
@@ -177,9 +192,16 @@ struct DirectForcing final {
   }
 
  private:
+  struct Marker {
+    std::size_t particle = 0, index = 0;
+    Vec3 X = Vec3::Zero(), target = Vec3::Zero();
+    double volume = 0.0;
+  };
+
   struct State {
     std::uint64_t id = 0;
-    std::vector<Vec3> forcing;  // F_l per unit mass [m/s^2]
+    std::vector<Vec3> forcing;  // F_l per unit mass [m/s^2], carried to the next step
+    std::vector<Vec3> delta;    // this step's direct corrections [m/s^2] (not saved)
     Vec3 total_force = Vec3::Zero(), total_torque = Vec3::Zero();
     Vec3 inner_lin = Vec3::Zero(), inner_ang = Vec3::Zero();
   };
@@ -191,18 +213,54 @@ struct DirectForcing final {
   }
 
   template <class Flow>
-  State fresh(const dem::ParticleSet& p, std::size_t i, const Flow& flow, double h, double rho, double vol) {
+  State fresh(const dem::ParticleSet& p, std::size_t i, const Flow& flow) {
     State s;
     s.id = p.id[i];
-    s.forcing.assign(static_cast<std::size_t>(shell_for(p.radius[i], h).count()), Vec3::Zero());
-    fraction_->cover(p.position[i], p.radius[i], cover_);
-    for (int c = 0; c < 3; ++c)
-      for (const auto& e : cover_.at[static_cast<std::size_t>(c)]) {
-        const double m = rho * e.fraction * flow.velocity(c)[e.q] * vol;
-        s.inner_lin[c] += m;
-        s.inner_ang += e.arm.cross(Vec3::Unit(c) * m);
-      }
+    inner(flow, p.position[i], p.radius[i], s.inner_lin, s.inner_ang);
     return s;
+  }
+
+  /// Add the velocity increment du [m/s] of one marker to the field: u(x) += du delta_h Delta V.
+  template <class Flow>
+  void spread(Flow& f, const Marker& mk, const Vec3& du) const {
+    spread_into(
+        f, mk, du, [&](int c) -> auto& { return f.velocity(c); });
+  }
+  /// Add the force density of one marker's forcing fl [m/s^2 * kg/m^3] to the body force.
+  template <class Flow>
+  void spread_force(Flow& f, const Marker& mk, const Vec3& fl) const {
+    spread_into(
+        f, mk, fl, [&](int c) -> auto& { return f.body_force(c); });
+  }
+  template <class Flow, class Target>
+  void spread_into(Flow& f, const Marker& mk, const Vec3& du, Target&& target) const {
+    const auto& g = f.grid();
+    const double scale = mk.volume / (g.spacing(0) * g.spacing(1) * g.spacing(2));
+    for (int c = 0; c < 3; ++c) {
+      if (du[c] == 0.0) continue;
+      auto& u = target(c);
+      const double d = du[c] * scale;
+      detail::for_stencil<Kernel>(g, periodic_, c, mk.X, [&](Index q, double wt, bool write) {
+        if (write) u[q] += d * wt;
+      });
+    }
+  }
+
+  /// Momentum and angular momentum about the centre of the fluid inside a sphere [kg m/s], [kg m^2/s].
+  template <class Flow>
+  void inner(const Flow& flow, const Vec3& centre, double radius, Vec3& lin, Vec3& ang) {
+    const double h = flow.grid().spacing(0), vol = h * h * h, rho = flow.params().density;
+    fraction_->cover(centre, radius, cover_);
+    lin.setZero();
+    ang.setZero();
+    for (int c = 0; c < 3; ++c) {
+      const auto& u = flow.velocity(c);
+      for (const auto& e : cover_.at[static_cast<std::size_t>(c)]) {
+        const double m = rho * e.fraction * u[e.q] * vol;
+        lin[c] += m;
+        ang += e.arm.cross(Vec3::Unit(c) * m);
+      }
+    }
   }
 
   const MarkerShell& shell_for(double radius, double h) {
@@ -224,8 +282,10 @@ struct DirectForcing final {
 
   Params params_;
   std::optional<SolidFraction> fraction_;
+  std::vector<Marker> markers_;
+  std::vector<Vec3> slip_;
   std::array<bool, 3> periodic_{};
-  std::vector<std::pair<double, MarkerShell>> shells_;
+  std::deque<std::pair<double, MarkerShell>> shells_;  // stable references
   std::vector<State> states_;
   SphereCover cover_;
 };
