@@ -8,22 +8,27 @@
 //   E2        965,              0.212,           0.060       (Re 4.1)
 //   E3        962,              0.113,           0.091       (Re 11.6)
 //   E4        960,              0.058,           0.128       (Re 31.9)
-// (E2's fluid matches the input files of public lattice-Boltzmann ports of the case; the other
-// values are Table 1 as recalled, not re-read: see docs/validation.md.) The cells are cubes of
+// Reference: the peak settling velocity ten Cate et al. measured in the box, 0.035986 /
+// 0.05718 / 0.087269 / 0.12224 m/s for E1-E4 (the values waLBerla's SettlingSphere test uses,
+// lssfau/walberla: tests/lbm_mesapd_coupling/momentum_exchange_method/SettlingSphere.cpp), and
+// its criterion: the simulated peak within 10 %. The cells are cubes of
 // h = D / cells-per-diameter; the box is rounded to whole cells (at 16 cells/D: 107 x 107 x 171
 // cells, 100.3 x 100.3 x 160.3 mm). The fluid force comes from the chosen coupling scheme,
 // contacts from Hertz-Mindlin, lubrication below two cells from coupling/lubrication.hpp.
+// Step: the sphere moves at most a quarter cell per step at u_inf, and dt <= tau_p / 10 with
+// tau_p = rho_p D^2 / (18 mu) (the fluid force is held one step behind the particle).
 // Writes
 //   trajectory.csv          t, gap_over_d (gap between sphere and floor / D), settling_velocity
 //                           (positive downward, m/s)
-//   settling_sphere.png     settling velocity and gap against time, with ten Cate's u_inf
-// and prints the peak settling velocity against u_inf (the waLBerla criterion: within 10 %).
+//   reference.csv           ten Cate's u_inf and measured peak velocity
+//   settling_sphere.png     settling velocity and gap against time, with the measured peak
+// and prints the peak settling velocity against the measured one.
 //
-// Status (docs/coupling.md): NOT yet validated. With both schemes the sphere's velocity
-// oscillates and the run diverges after about 0.2 s (E1 at 4 cells/D: 0.07 m/s overshoot,
-// then growth; the flow engine stops it with a Courant-number InstabilityError): the fluid
-// force is held one step behind the particle, which a particle this light (rho_p/rho_f = 1.15)
-// does not tolerate. ctest runs it to 0.05 s only, as a smoke test of the set-up and output.
+// Status (docs/coupling.md, docs/validation.md): DirectForcing is stable at these density
+// ratios and its peak converges from below (E1: -16.5 / -8.7 / -4.9 % at 4 / 6 / 10 cells/D;
+// E4: -9.3 / -5.7 / -4.4 % at 4 / 5 / 6 cells/D). FictitiousDomain is not validated here (its
+// imposition leaks with the step, docs/coupling.md). The history is compared only through
+// its peak: ten Cate's curves were not available as data.
 //
 // Usage: example_06_settling_sphere --case E1|E2|E3|E4 [--cells-per-diameter N (16)]
 //        [--scheme fictitious-domain|direct-forcing] [--t-end T (1.2 s)] [--no-plot] --out DIR
@@ -46,14 +51,14 @@ using namespace proppant;
 
 namespace {
 struct TenCateCase {
-  double fluid_density, viscosity, terminal_velocity;
+  double fluid_density, viscosity, terminal_velocity, measured_peak;
 };
 
 TenCateCase ten_cate(const std::string& name) {
-  if (name == "E1") return {970.0, 0.373, 0.038};
-  if (name == "E2") return {965.0, 0.212, 0.060};
-  if (name == "E3") return {962.0, 0.113, 0.091};
-  return {960.0, 0.058, 0.128};
+  if (name == "E1") return {970.0, 0.373, 0.038, 0.035986};
+  if (name == "E2") return {965.0, 0.212, 0.060, 0.05718};
+  if (name == "E3") return {962.0, 0.113, 0.091, 0.087269};
+  return {960.0, 0.058, 0.128, 0.12224};
 }
 
 template <class Scheme>
@@ -102,11 +107,12 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
   std::cout << Solver::name() << ", " << cells_per_d << " cells per diameter (" << n[0] << " x " << n[1]
             << " x " << n[2] << "), " << s.steps() << " steps to t = " << s.time() << " s in " << wall
             << " s wall (" << cell_steps / wall << " cell-steps/s)\n"
-            << "peak settling velocity " << peak << " m/s; ten Cate u_inf " << tc.terminal_velocity
-            << " m/s; ratio " << peak / tc.terminal_velocity << "\n";
-  if (plot) {
-    io::CsvWriter ref(out / "reference.csv", {"terminal_velocity"});
-    ref.row({tc.terminal_velocity});
+            << "peak settling velocity " << peak << " m/s; ten Cate measured " << tc.measured_peak
+            << " m/s (u_inf " << tc.terminal_velocity << "); relative error " << peak / tc.measured_peak - 1.0
+            << " (criterion 10 %)\n";
+  {
+    io::CsvWriter ref(out / "reference.csv", {"terminal_velocity", "measured_peak"});
+    ref.row({tc.terminal_velocity, tc.measured_peak});
   }
   if (plot) io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", out);
   return 0;
