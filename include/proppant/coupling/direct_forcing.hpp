@@ -250,7 +250,7 @@ struct DirectForcing final {
   template <class Flow>
   void inner(const Flow& flow, const Vec3& centre, double radius, Vec3& lin, Vec3& ang) {
     const double h = flow.grid().spacing(0), vol = h * h * h, rho = flow.params().density;
-    fraction_->cover(centre, radius, cover_);
+    fraction_->cover(centre, radius, cover_, false);
     lin.setZero();
     ang.setZero();
     for (int c = 0; c < 3; ++c) {

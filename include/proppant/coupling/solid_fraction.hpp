@@ -80,10 +80,12 @@ class SolidFraction {
   /// Linear index of (i, j, k) in the staggered layout (the same as grid.make_field().linear()).
   Index linear(Index i, Index j, Index k) const { return (i + 1) + sx_ * (j + 1) + sxy_ * (k + 1); }
 
-  /// Fill `out` with the control volumes the sphere (centre [m], radius [m]) covers.
+  /// Fill `out` with the control volumes the sphere (centre [m], radius [m]) covers; without
+  /// `cell_centres` only the three velocity locations (what the coupling schemes use: a
+  /// quarter less work), the cell-centre list left empty.
   /// Throws InvalidParameter when the radius is not positive or a periodic period is not
   /// larger than the diameter (the sphere would cover its own image).
-  void cover(const Vec3& centre, double radius, SphereCover& out) const {
+  void cover(const Vec3& centre, double radius, SphereCover& out, bool cell_centres = true) const {
     require_positive("SolidFraction", "radius", radius);
     for (int a = 0; a < 3; ++a) {
       require_finite("SolidFraction", "centre", centre[a]);
@@ -92,7 +94,7 @@ class SolidFraction {
                       "(0, 1)");
     }
     out.clear();
-    for (int loc = 0; loc < 4; ++loc)
+    for (int loc = 0; loc < (cell_centres ? 4 : 3); ++loc)
       cover_location(centre, radius, loc, out.at[static_cast<std::size_t>(loc)]);
   }
 

@@ -23,7 +23,7 @@
 /// hand-over acts at both kicks of the next sub-steps (the DEM's coupling contract).
 /// Interim, until the remaining engine hooks are on main (docs/coupling.md):
 ///   - lubrication is evaluated once per fluid step (held over the sub-steps), not every
-///     sub-step, and by a direct O(N^2) pair search;
+///     sub-step (pairs from a cell list, O(N));
 ///   - no checkpoint of the coupled state (the flow engine has no save/load on main yet).
 /// Units: SI.
 
@@ -39,6 +39,7 @@
 #include "proppant/coupling/coupling_interval.hpp"
 #include "proppant/coupling/coupling_scheme.hpp"
 #include "proppant/coupling/lubrication.hpp"
+#include "proppant/dem/neighbour_list.hpp"
 #include "proppant/dem/simulation.hpp"
 #include "proppant/geometry/geometry.hpp"
 #include "proppant/solver/detail/role_checks.hpp"
@@ -192,22 +193,38 @@ class ResolvedSolver<R, L, C, G> {
     if (lubrication_.enabled()) {
       const auto& dom = dem_.domain();
       const double reach = lubrication_.cutoff_gap();
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = i + 1; j < n; ++j) {
-          const Vec3 sep = dom.separation(P.position[j], P.position[i]);
-          if (sep.norm() - P.radius[i] - P.radius[j] >= reach) continue;
-          const Vec3 f =
-              lubrication_.pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j]);
-          P.external_force[i] += f;
-          P.external_force[j] -= f;
-        }
+      const auto pair = [&](std::size_t i, std::size_t j) {
+        const Vec3 sep = dom.separation(P.position[j], P.position[i]);
+        if (sep.norm() - P.radius[i] - P.radius[j] >= reach) return;
+        const Vec3 f =
+            lubrication_.pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j]);
+        P.external_force[i] += f;
+        P.external_force[j] -= f;
+      };
+      // Pairs closer than the cut-off: from a cell list (O(N), rebuilt each fluid step with the
+      // cut-off as its skin), or by the direct O(N^2) search for a few particles or a periodic
+      // box too short for the cell list's unique minimum image.
+      double rmax = 0.0;
+      for (double r : P.radius) rmax = std::max(rmax, r);
+      bool cells = n > 16;
+      for (int k = 0; k < 3; ++k)
+        if (dom.periodic(k) && !(dom.length()[k] > 2.0 * (2.0 * rmax + reach))) cells = false;
+      if (cells) {
+        pairs_.build(P.position, P.radius, dom, reach);
+        for (std::size_t i = 0; i < n; ++i)
+          for (auto e = pairs_.offset[i]; e < pairs_.offset[i + 1]; ++e)
+            pair(i, static_cast<std::size_t>(pairs_.neighbour[static_cast<std::size_t>(e)]));
+      } else {
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t j = i + 1; j < n; ++j) pair(i, j);
+      }
+      for (std::size_t i = 0; i < n; ++i)
         for (const auto& w : walls_) {
           const dem::WallTouch t =
               std::visit([&](const auto& wall) { return wall.closest(P.position[i]); }, w);
           P.external_force[i] +=
               lubrication_.wall_force(mu, P.radius[i], t.distance - P.radius[i], t.normal, P.velocity[i]);
         }
-      }
     }
   }
 
@@ -222,6 +239,7 @@ class ResolvedSolver<R, L, C, G> {
   double dem_max_step_;  // the configured DEM step: the largest dt_DEM the plan may use
   coupling::CouplingPlan plan_{};
   long steps_ = 0;
+  dem::NeighbourList pairs_;  // lubrication pairs (scratch, rebuilt each step)
 };
 
 }  // namespace proppant
