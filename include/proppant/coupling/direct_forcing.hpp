@@ -9,26 +9,31 @@
 /// volume Delta V each); kernel: coupling/delta_kernel.hpp (default Roma-Peskin-Berger 3-point).
 ///
 /// One fluid step (the DEM has already moved the particles to t^{n+1} with the held force):
-///   1. predictor u* of the flow engine (AB2/CN with -grad p^{n-1/2}, no forcing);
-///   2. multi-direct forcing on u* (Luo et al. 2007, Breugem 2012), inside the step through
-///      the engine's forcing hook (flow.step(dt, forcing)), for m = 1..N_s:
+///   1. the forcing carried from the previous step, f = rho_f sum_l F_l delta_h(x - X_l) Delta V_l
+///      [N/m^3], goes into the flow's body-force hook and so into the AB2/CN predictor
+///      (with -grad p^{n-1/2}): the integral ("feedback") part, exact at a steady state;
+///   2. N_s direct passes on u* (multi-direct forcing, Luo et al. 2007, Breugem 2012), inside
+///      the step through the engine's forcing hook flow.step(dt, forcing):
 ///        U_l = sum_x u(x) delta_h(x - X_l) h^3 at every marker of every particle,
-///        F_l += (U_d - U_l) / dt,  U_d = v_p + omega_p x (X_l - x_p),
-///        u(x) += dt sum_l dF_l delta_h(x - X_l) Delta V_l  (all particles' markers at once);
+///        dF_l = (U_d - U_l) / dt,  U_d = v_p + omega_p x (X_l - x_p),
+///        u(x) += dt sum_l dF_l delta_h(x - X_l) Delta V_l  (all particles' markers at once),
+///      and F_l += dF_l is carried to the next step;
 ///   3. the step's only projection (the FFT Poisson solve), with the pressure update;
-///   4. hydrodynamic force and torque (Kempe & Froehlich 2012 eq. 16-17; Breugem 2012 eq. 13-14),
+///   4. hydrodynamic force and torque (Kempe & Froehlich 2012 eq. 16-17), with F_l the forcing
+///      the fluid felt in this step (carried + direct),
 ///        F_h = -rho_f sum_l F_l Delta V_l + rho_f [sum_cv f u V]^{n+1}_{n} / dt,
 ///        T_h = -rho_f sum_l r_l x F_l Delta V_l + rho_f [sum_cv f r x u V]^{n+1}_{n} / dt,
 ///      the inner integrals over the particle's MAC control volumes with the overlap fraction
 ///      f (coupling/solid_fraction.hpp), per staggered component, held by the DEM over the next
 ///      sub-steps (rho_p V_p dv/dt = F_h + (rho_p - rho_f) V_p g + contacts: the solver adds
 ///      the buoyancy -rho_f V_p g). The fluid inside the particle is integrated, not replaced by
-///      the rigid-body approximation int u dV = V_p v_p of Uhlmann (2005), whose update divides
-///      by rho_p - rho_f and fails near density ratio 1 (tests/coupling/settling.test.cpp).
-/// The forcing of a step is built from that step's own u*, so the constraint U_l = U_d holds
-/// up to the projection's correction, at any dt (the fictitious-domain's measured leak is
-/// absent: docs/coupling.md). Markers whose support reaches a wall face are switched off
-/// (Kempe & Froehlich).
+///      Uhlmann's (2005) rigid-body approximation int u dV = V_p v_p (not implemented).
+/// Measured (docs/coupling.md): Zick & Homsy array drag dt-independent within 0.1 % (the direct
+/// passes alone leak like the fictitious domain at large nu dt/h^2; the carried part alone lags
+/// two steps behind the particle and made ten Cate's rho_p/rho_f = 1.15 sphere diverge); ten
+/// Cate's settling sphere stable and within 10 % of the measured peak from 5-6 cells/D when
+/// dt <~ tau_p / 10 (the force is still held one step, an explicit coupling).
+/// Markers whose support reaches a wall face are switched off (Kempe & Froehlich).
 /// Units: SI.
 
 #include <algorithm>
