@@ -42,6 +42,7 @@
 #include "proppant/dem/neighbour_list.hpp"
 #include "proppant/dem/simulation.hpp"
 #include "proppant/geometry/geometry.hpp"
+#include "proppant/solver/detail/lubrication_pairs.hpp"
 #include "proppant/solver/detail/role_checks.hpp"
 #include "proppant/solver/observer.hpp"
 
@@ -193,31 +194,13 @@ class ResolvedSolver<R, L, C, G> {
     if (lubrication_.enabled()) {
       const auto& dom = dem_.domain();
       const double reach = lubrication_.cutoff_gap();
-      const auto pair = [&](std::size_t i, std::size_t j) {
-        const Vec3 sep = dom.separation(P.position[j], P.position[i]);
-        if (sep.norm() - P.radius[i] - P.radius[j] >= reach) return;
-        const Vec3 f =
-            lubrication_.pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j]);
-        P.external_force[i] += f;
-        P.external_force[j] -= f;
-      };
-      // Pairs closer than the cut-off: from a cell list (O(N), rebuilt each fluid step with the
-      // cut-off as its skin), or by the direct O(N^2) search for a few particles or a periodic
-      // box too short for the cell list's unique minimum image.
-      double rmax = 0.0;
-      for (double r : P.radius) rmax = std::max(rmax, r);
-      bool cells = n > 16;
-      for (int k = 0; k < 3; ++k)
-        if (dom.periodic(k) && !(dom.length()[k] > 2.0 * (2.0 * rmax + reach))) cells = false;
-      if (cells) {
-        pairs_.build(P.position, P.radius, dom, reach);
-        for (std::size_t i = 0; i < n; ++i)
-          for (auto e = pairs_.offset[i]; e < pairs_.offset[i + 1]; ++e)
-            pair(i, static_cast<std::size_t>(pairs_.neighbour[static_cast<std::size_t>(e)]));
-      } else {
-        for (std::size_t i = 0; i < n; ++i)
-          for (std::size_t j = i + 1; j < n; ++j) pair(i, j);
-      }
+      solver::detail::for_lubrication_pairs(
+          P.position, P.radius, dom, reach, pairs_, [&](std::size_t i, std::size_t j, const Vec3& sep) {
+            const Vec3 f =
+                lubrication_.pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j]);
+            P.external_force[i] += f;
+            P.external_force[j] -= f;
+          });
       for (std::size_t i = 0; i < n; ++i)
         for (const auto& w : walls_) {
           const dem::WallTouch t =
