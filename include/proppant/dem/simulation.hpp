@@ -23,6 +23,7 @@
 /// Units: SI.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -63,7 +64,7 @@ enum class ParticleOrdering {
 };
 
 /// Any wall the engine can hold.
-using Wall = std::variant<PlaneWall, PolygonWall>;
+using Wall = std::variant<PlaneWall, PolygonWall, PolygonSurface>;
 
 template <ContactLaw Law>
 class Simulation {
@@ -78,6 +79,7 @@ class Simulation {
     double max_overlap_fraction = 0.1;                        ///< overlap / min radius that aborts a run
     std::uint64_t seed = 1;                                   ///< RNG seed (insertion)
     ParticleOrdering ordering = ParticleOrdering::insertion;  ///< memory order of particles
+    ContactLever contact_lever = ContactLever::full_radius;   ///< lever arm of contacts
   };
 
   Simulation(const Domain& domain, std::vector<Material> materials, Params params, Law law = Law{})
@@ -119,6 +121,12 @@ class Simulation {
   Index add_wall(Wall w, std::optional<Index> material = std::nullopt, const Vec3& velocity = Vec3::Zero()) {
     if (material) check_material(*material);
     for (int k = 0; k < 3; ++k) require_finite("Simulation", "wall velocity", velocity[k]);
+    if (const auto* plane = std::get_if<PlaneWall>(&w))
+      for (int k = 0; k < 3; ++k)
+        if (domain_.periodic(k) && std::abs(plane->normal()[k]) > 1e-12)
+          throw_invalid("Simulation",
+                        std::string("PlaneWall normal component along periodic axis ") + "xyz"[k],
+                        plane -> normal()[k], "[0, 0] (an infinite plane cannot cross a periodic axis)");
     walls_.add(std::move(w), material, velocity);
     dirty_ = true;
     return static_cast<Index>(walls_.size()) - 1;
@@ -130,17 +138,32 @@ class Simulation {
     return static_cast<Index>(counters_.size()) - 1;
   }
 
+  /// Add an insertion region; its particles count in the time-step check from now on
+  /// (InvalidParameter if dt is unsafe for them). Returns its index for insertion_report().
   Index add_insertion_region(const InsertionParams& p) {
     constexpr const char* who = "InsertionRegion";
+    for (int k = 0; k < 3; ++k) {
+      require_finite(who, "lo", p.lo[k]);
+      require_finite(who, "hi", p.hi[k]);
+      require_finite(who, "velocity", p.velocity[k]);
+    }
     require_non_negative(who, "mass_rate", p.mass_rate);
     require_positive(who, "radius", p.radius);
     require_positive(who, "max_attempts_per_particle", p.max_attempts_per_particle);
-    check_material(p.material);
+    if (p.material < 0 || p.material >= static_cast<Index>(materials_.size()))
+      throw_invalid(who, "material", static_cast<double>(p.material),
+                    "[0, " + std::to_string(materials_.size() - 1) + "]");
     for (int k = 0; k < 3; ++k)
       if (!(p.hi[k] - p.lo[k] >= 2.0 * p.radius))
         throw_invalid(who, "region size / diameter", (p.hi[k] - p.lo[k]) / (2.0 * p.radius),
                       "[1, inf) (the region is too small for one particle)");
     inserters_.push_back({p, {}, 0.0});
+    try {
+      check_time_step();
+    } catch (...) {
+      inserters_.pop_back();
+      throw;
+    }
     return static_cast<Index>(inserters_.size()) - 1;
   }
 
@@ -214,7 +237,13 @@ class Simulation {
   long long step_count() const { return steps_; }
   const NeighbourList& neighbour_list() const { return history_.list; }
   long long rebuild_count() const { return rebuilds_; }
-  double skin() const { return params_.skin > 0 ? params_.skin : 0.5 * max_radius(); }
+  /// Verlet skin: Params::skin, or half the largest radius present or to be inserted.
+  double skin() const {
+    if (params_.skin > 0) return params_.skin;
+    double r = max_radius();
+    for (const auto& ins : inserters_) r = std::max(r, ins.params.radius);
+    return 0.5 * r;
+  }
 
   /// Number of particle-particle and particle-wall contacts in the last force evaluation.
   long long contact_count() const { return pair_contacts_ + wall_contacts_; }
@@ -224,11 +253,16 @@ class Simulation {
   long long wall_contact_count() const { return wall_contacts_; }
 
   /// The largest step allowed by the Rayleigh and Hertz criteria for the current particles.
+  /// The particles that insertion regions will add count as present.
   double stable_time_step() const {
     std::vector<double> rmin(materials_.size(), 1e300);
     for (std::size_t i = 0; i < particles_.position.size(); ++i) {
       const auto k = static_cast<std::size_t>(particles_.material[i]);
       rmin[k] = std::min(rmin[k], particles_.radius[i]);
+    }
+    for (const auto& ins : inserters_) {
+      const auto k = static_cast<std::size_t>(ins.params.material);
+      rmin[k] = std::min(rmin[k], ins.params.radius);
     }
     return detail::stable_time_step(materials_, pair_, rmin, walls_.material, params_.max_impact_speed,
                                     params_.time_step_safety_fraction);
@@ -276,8 +310,8 @@ class Simulation {
     bool removed = false;
     detail::kick_and_drift(P, dt, [&](std::size_t i, const Vec3& x0) {
       if (!counters_.empty())
-        removed |=
-            detail::count_crossings(counters_, i, n, x0, P.position[i], P.mass[i], time_ + dt, remove_);
+        removed |= detail::count_crossings(counters_, i, n, x0, P.position[i], P.mass[i], time_ + dt, domain_,
+                                           remove_);
     });
     if (walls_.move(dt, 0.5 * skin())) force_rebuild_ = true;
     time_ += dt;
@@ -289,7 +323,8 @@ class Simulation {
     for (auto& ins : inserters_)
       if (detail::insert(
               ins, P, materials_[static_cast<std::size_t>(ins.params.material)], domain_, rng_,
-              params_.gravity, [&] { return max_radius(); }, dt))
+              params_.gravity, [&] { return max_radius(); },
+              [&](const Vec3& x, double r) { return touches_a_wall(x, r); }, dt))
         force_rebuild_ = true;
     if (force_rebuild_ || history_.list.needs_rebuild(P.position)) rebuild();
     compute_forces();
@@ -319,8 +354,17 @@ class Simulation {
     return r;
   }
 
+  /// Whether a sphere (x, r) would overlap a wall (insertion keeps clear of walls).
+  bool touches_a_wall(const Vec3& x, double r) const {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      Vec3 image;
+      if (walls_.touch(w, x, r, domain_, image).distance < r) return true;
+    }
+    return false;
+  }
+
   void check_time_step() const {
-    if (params_.time_step_check == TimeStepCheck::enforce && !particles_.empty()) {
+    if (params_.time_step_check == TimeStepCheck::enforce && (!particles_.empty() || !inserters_.empty())) {
       const double dt_max = stable_time_step();
       if (params_.time_step > dt_max)
         throw InvalidParameter(
@@ -337,7 +381,7 @@ class Simulation {
     if (!initialised_) {
       initialised_ = true;
       rebuild();
-      compute_forces();
+      compute_forces(false);  // set-up: no history increment (LAMMPS/LIGGGHTS shearupdate = 0)
     } else {
       // Added mid-run: the next step rebuilds the lists; evaluating the forces here would
       // advance the tangential histories twice in one step.
@@ -357,15 +401,19 @@ class Simulation {
     for (auto& x : P.position) domain_.wrap(x);
     if (params_.ordering == ParticleOrdering::spatial_sort && rebuilds_ % 10 == 0)
       detail::spatial_sort(P, domain_, max_radius(), skin(), history_);
-    history_.rebuild(P, domain_, skin(), walls_.size(),
-                     [&](std::size_t i, std::size_t w) { return walls_.distance(w, P.position[i]); });
+    history_.rebuild(P, domain_, skin(), walls_.size(), [&](std::size_t i, std::size_t w) {
+      Vec3 image;
+      return walls_.touch(w, P.position[i], P.radius[i] + skin(), domain_, image).distance;
+    });
     for (auto& s : walls_.shift) s.setZero();
     force_rebuild_ = false;
     ++rebuilds_;
   }
 
-  /// Body forces and hooks, then the pair and wall passes (the histories advance here).
-  void compute_forces() {
+  /// Body forces, then the pair and wall passes; the histories advance by one step here unless
+  /// this is the set-up evaluation (then the laws get dt = 0).
+  void compute_forces(bool advance_history = true) {
+    const double dt_history = advance_history ? params_.time_step : 0.0;
     auto& P = particles_;
     const std::size_t n = P.position.size();
     const Vec3 g = params_.gravity;
@@ -386,13 +434,15 @@ class Simulation {
                                  history_.pair.data(),
                                  pair_.data(),
                                  materials_.size(),
-                                 domain_.periodic(0) || domain_.periodic(1) || domain_.periodic(2),
-                                 params_.time_step,
-                                 params_.max_overlap_fraction};
+                                 domain_.any_periodic(),
+                                 dt_history,
+                                 params_.max_overlap_fraction,
+                                 params_.contact_lever == ContactLever::liggghts};
     const std::size_t nc = detail::find_touching(d, n, touch_);
     pair_contacts_ = detail::pair_forces(law_, d, n, touch_.data(), nc, monitor_);
-    const detail::WallPassData wd{&pair_, &rigid_pair_, params_.time_step, params_.max_overlap_fraction};
-    wall_contacts_ = detail::wall_forces(law_, P, history_.walls, walls_, wd, monitor_);
+    const detail::WallPassData wd{&pair_, &rigid_pair_, dt_history, params_.max_overlap_fraction,
+                                  params_.contact_lever == ContactLever::liggghts};
+    wall_contacts_ = detail::wall_forces(law_, P, history_.walls, walls_, domain_, wd, monitor_);
   }
 
   Domain domain_;
