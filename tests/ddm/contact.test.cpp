@@ -35,12 +35,14 @@ struct Probe {
 }  // namespace
 
 TEST_CASE(
-    "Frictionless contact from 15 to 90 deg over the chapter 7 sigma_Hmax sweep: a verified solution "
-    "or a stated failure, never a cycle",
+    "Frictionless contact from 15 to 90 deg over the chapter 7 sigma_Hmax sweep: every case that has a "
+    "solution is solved, every other one is proven to have none",
     "[ddm][contact]") {
   // Chapter 7's sigma_Hmax = 2000, 2025, 2050, 2075 psi, plus 1.414e7 Pa (the probe's onset).
+  // Before the branch-and-bound fallback 25 of these 30 cases solved (15 deg at >= 1.413e7 Pa
+  // and 30 deg at >= 1.414e7 Pa ended on a Lemke ray); three of those five do have solutions.
   const std::vector<double> sweep{1.379e7, 1.396e7, 1.413e7, 1.414e7, 1.431e7};
-  int solved = 0, failed = 0;
+  int solved = 0, infeasible = 0, no_complementary = 0;
   for (double angle : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0}) {
     const Probe pr(angle);
     const auto mask = pr.net.natural_mask();
@@ -59,20 +61,27 @@ TEST_CASE(
           if (s.closed[static_cast<std::size_t>(i)]) CHECK(s.contact_pressure[i] >= 0.0);
         ++solved;
       } catch (const ConvergenceError& e) {
-        // Only at acute angles, where the collocation operator is indefinite (docs/ddm.md).
+        // Only at acute angles, where the collocation operator is indefinite (docs/ddm.md), and
+        // only with a proof: never "not found".
+        const std::string what = e.what();
         CHECK(angle < 45.0);
-        CHECK_THAT(e.what(), Catch::Contains("negative diagonal of the contact Schur complement"));
-        ++failed;
+        CHECK_THAT(what, Catch::Contains("the discrete contact problem has no solution"));
+        CHECK_THAT(what, Catch::Contains("negative diagonal of the contact Schur complement"));
+        infeasible += what.find("(infeasible)") != std::string::npos;
+        no_complementary += what.find("none is complementary") != std::string::npos;
       }
     }
   }
-  WARN("frictionless contact: " << solved << " solved, " << failed << " without a solution found");
-  CHECK(solved >= 20);  // every case at 45-90 deg, and most at 15-30 deg
+  // Measured: 28 solved; 15 deg at 1.431e7 Pa infeasible (Farkas), 30 deg at 1.431e7 Pa feasible
+  // but without a complementary solution (complete search).
+  CHECK(solved == 28);
+  CHECK(infeasible == 1);
+  CHECK(no_complementary == 1);
 }
 
 TEST_CASE(
-    "The acute-angle probe: the contact Schur complement is indefinite and the failure is reported "
-    "in finitely many pivots",
+    "The acute-angle probe: the contact Schur complement is indefinite, Lemke ends on a ray and the "
+    "branch and bound solves it",
     "[ddm][contact]") {
   // Issue 10's probe: 30 deg, sigma_Hmax = 1.414e7 Pa. The old active set cycled for 3000
   // iterations; Lemke stops on a ray after a few pivots and says why.
@@ -86,11 +95,19 @@ TEST_CASE(
   for (Index i = 0; i < S.rows(); ++i) negative += S(i, i) < 0;
   CHECK(S.rows() == 48);
   CHECK(negative == 24);  // the NF elements next to the intersection
-  CHECK_THROWS_WITH(solve_with_non_penetration(pr.A, pr.rhs(1.414e7), mask),
-                    Catch::Contains("24 of 48 elements that may close have a negative diagonal"));
-  // Just below the onset the same geometry solves (the old method did too): same solution.
-  const auto s = solve_with_non_penetration(pr.A, pr.rhs(1.413e7), mask);
-  CHECK(s.lemke_pivots < 20);
+  // Lemke alone ends on a secondary ray there; the branch and bound finds a solution.
+  const auto lcp = ddm::detail::build_contact_lcp(pr.A, pr.rhs(1.414e7), mask, false, 0.0);
+  CHECK_FALSE(ddm::detail::lcp_active_set(lcp.M, lcp.q).solved);
+  CHECK(ddm::detail::lemke(lcp.M, lcp.q).ray);
+  const auto s = solve_with_non_penetration(pr.A, pr.rhs(1.414e7), mask);
+  CHECK(s.search_nodes > 0);
+  CHECK(s.search_nodes < 100);
+  const VecX& D = s.displacement_discontinuity;
+  CHECK(contact_residuals(pr.A * D, pr.rhs(1.414e7), mask, D).worst() <= 1e-10);
+  // At 1.431e7 Pa the problem is feasible but has no complementary solution at all.
+  CHECK_THROWS_WITH(solve_with_non_penetration(pr.A, pr.rhs(1.431e7), mask),
+                    Catch::Contains("none is complementary") &&
+                        Catch::Contains("24 of 48 elements that may close have a negative diagonal"));
 }
 
 TEST_CASE("Where no opening field keeps every contact pressure non-negative, the error proves it",
@@ -98,8 +115,9 @@ TEST_CASE("Where no opening field keeps every contact pressure non-negative, the
   // 15 deg, sigma_Hmax = 1.431e7 Pa: the phase-one programme min t s.t. q + S w + t >= 0, w >= 0
   // has t* > 0, so the LCP has no solution for any method.
   const Probe pr(15.0);
-  CHECK_THROWS_WITH(solve_with_non_penetration(pr.A, pr.rhs(1.431e7), pr.net.natural_mask()),
-                    Catch::Contains("the discrete contact problem has no solution"));
+  CHECK_THROWS_WITH(
+      solve_with_non_penetration(pr.A, pr.rhs(1.431e7), pr.net.natural_mask()),
+      Catch::Contains("the discrete contact problem has no solution") && Catch::Contains("(infeasible)"));
   // A tiny LCP with a non-P (but strictly copositive) matrix, det M < 0, two solutions:
   // Lemke finds one.
   MatX M(2, 2);

@@ -48,6 +48,7 @@ struct NonPenetrationSolution {
   VecX contact_pressure;            ///< per element: p_c >= 0 on closed elements, 0 on open [Pa]
   int active_set_iterations = 0;    ///< active-set iterations (full system or LCP) + polishing solve
   int lemke_pivots = 0;             ///< pivots of Lemke's method (0 if the active set settled)
+  int search_nodes = 0;             ///< branch-and-bound nodes (0 unless Lemke ended on a ray)
 
   double opening(Index element) const { return -displacement_discontinuity[3 * element + 2]; }
 };

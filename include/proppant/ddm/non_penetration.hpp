@@ -20,10 +20,12 @@
 /// collocation operator of (7.7) is not symmetric, and where a natural fracture meets the
 /// hydraulic fracture at an acute angle its contact Schur complement has negative diagonal
 /// entries (not a P-matrix, not copositive): the LCP may then have several solutions, or none.
-/// On a ray the phase-one linear programme decides feasibility: if no opening field w >= 0
-/// gives p_c >= 0 everywhere the ConvergenceError says so and by how much (the least uniform
-/// extra compression that would make the problem solvable) - no method can converge there; if
-/// it is feasible the error says that Lemke failed. See docs/ddm.md for the analysis.
+/// On a ray a complete branch and bound over the complementary pairs (detail/
+/// lcp_branch_and_bound.hpp) finds a solution if there is one; if its tree is exhausted there
+/// is none, and the ConvergenceError says which case it is: infeasible (no w >= 0 gives
+/// p_c >= 0 everywhere; the phase-one programme gives the least uniform extra compression that
+/// would make it feasible), or feasible but without a complementary solution. No method can
+/// converge there. See docs/ddm.md for the analysis.
 /// Frictionless solutions are polished by one linear solve on the closed set Lemke found.
 /// Bonded contact keeps the primal-dual active set (Hintermueller, Ito & Kunisch 2002) with
 /// Murty's least-index rule after a revisited set: its closed state is not an LCP in the
@@ -46,6 +48,7 @@
 #include "proppant/ddm/contact_conditions.hpp"
 #include "proppant/ddm/detail/active_set_contact.hpp"
 #include "proppant/ddm/detail/contact_lcp.hpp"
+#include "proppant/ddm/detail/lcp_branch_and_bound.hpp"
 #include "proppant/ddm/solvers/dense_solvers.hpp"
 
 namespace proppant::ddm {
@@ -71,28 +74,42 @@ NonPenetrationSolution lemke_contact(const MatX& A, const VecX& rhs, const std::
   LemkeResult r = lcp_active_set(lcp.M, lcp.q);
   const bool by_active_set = r.solved;
   if (!r.solved) r = lemke(lcp.M, lcp.q);
-  if (!r.solved) {
-    const double shift = infeasibility_shift(lcp.M, lcp.q);
-    Index negative = 0;
-    for (Index k = 0; k < lcp.M.rows(); k += lcp.vars_per_element) negative += lcp.M(k, k) < 0;
-    std::string why;
-    if (shift > 1e-9 * std::max(1.0, lcp.q.cwiseAbs().maxCoeff())) {
-      why =
-          "the discrete contact problem has no solution: no openings w >= 0 give a non-negative contact "
-          "pressure on every element; it would need an extra uniform compression of " +
-          proppant::detail::format_value(shift) + " Pa";
-    } else if (shift == 0.0) {
-      why = "Lemke's method stopped on a secondary ray although the problem is feasible";
+  int search_nodes = 0;
+  if (!r.solved) {  // complete search: a solution if there is one, else a proof that there is none
+    const LcpSearchResult s = lcp_branch_and_bound(lcp.M, lcp.q);
+    search_nodes = s.nodes;
+    if (s.solved) {
+      r.solved = true;
+      r.z = s.z;
     } else {
-      why = "Lemke's method stopped on a secondary ray and feasibility could not be decided";
+      const double shift = infeasibility_shift(lcp.M, lcp.q);
+      Index negative = 0;
+      for (Index k = 0; k < lcp.M.rows(); k += lcp.vars_per_element) negative += lcp.M(k, k) < 0;
+      std::string why;
+      if (shift > 1e-9 * std::max(1.0, lcp.q.cwiseAbs().maxCoeff())) {
+        why =
+            "the discrete contact problem has no solution: no openings w >= 0 give a non-negative contact "
+            "pressure on every element (infeasible); it would need an extra uniform compression of " +
+            proppant::detail::format_value(shift) + " Pa";
+      } else if (s.exhausted) {
+        why =
+            "the discrete contact problem has no solution: openings w >= 0 with non-negative contact "
+            "pressures "
+            "exist, but none is complementary (a complete branch-and-bound search of " +
+            std::to_string(s.nodes) + " nodes found none)";
+      } else {
+        why = "no solution found and none ruled out (branch and bound stopped after " +
+              std::to_string(s.nodes) + " nodes" + (s.lp_failure ? ", some node programmes undecided)" : ")");
+      }
+      throw ConvergenceError("solve_with_non_penetration (" + std::string(name) + " contact): " + why + " (" +
+                             std::to_string(negative) + " of " + std::to_string(lcp.elements.size()) +
+                             " elements that may close have a negative diagonal of the contact Schur "
+                             "complement: collocation near an acute fracture junction; see docs/ddm.md)");
     }
-    throw ConvergenceError("solve_with_non_penetration (" + std::string(name) + " contact): " + why + " (" +
-                           std::to_string(negative) + " of " + std::to_string(lcp.elements.size()) +
-                           " elements that may close have a negative diagonal of the contact Schur "
-                           "complement: collocation near an acute fracture junction; see docs/ddm.md)");
   }
   NonPenetrationSolution sol;
   (by_active_set ? sol.active_set_iterations : sol.lemke_pivots) = r.pivots;
+  sol.search_nodes = search_nodes;
   sol.closed.assign(static_cast<std::size_t>(n), 0);
   for (std::size_t e = 0; e < lcp.elements.size(); ++e) {
     const auto k = static_cast<Index>(e) * lcp.vars_per_element;
