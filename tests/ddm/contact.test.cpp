@@ -208,3 +208,99 @@ TEST_CASE(
   CHECK_THROWS_WITH(CoulombContact{-0.1}.friction_coefficient(),
                     "CoulombContact: mu = -0.1 is outside [0, inf)");
 }
+
+namespace {
+// The probe geometry with the junction treatment of NaturalFractureCrossing (graded toward
+// the intersection, the NF stopping `gap` short of the HF); `rows` elements in height.
+struct GradedProbe {
+  FractureNetwork net;
+  MatX A;
+  GradedProbe(double angle_deg, int rows, double grading, double gap) {
+    NaturalFractureCrossing::Params p;
+    p.element_size = p.hydraulic_height / rows;
+    p.natural_length = 24.384;
+    p.angle_deg = angle_deg;
+    p.junction_grading = grading;
+    p.junction_gap = gap;
+    net = NaturalFractureCrossing::build(p);
+    A = assemble_influence_matrix(net.elements, ElasticMedium(1.06e10, 0.25));
+  }
+  VecX rhs(double sigma_Hmax) const {
+    return traction_boundary_condition(net.elements, std::vector<double>(net.elements.size(), 1.413e7),
+                                       RemoteStress{1.379e7, sigma_Hmax, 2.0e7});
+  }
+  int negative_schur_diagonals(double sigma_Hmax) const {
+    const auto lcp = ddm::detail::build_contact_lcp(A, rhs(sigma_Hmax), net.natural_mask(), false, 0.0);
+    int neg = 0;
+    for (Index k = 0; k < lcp.M.rows(); ++k) neg += lcp.M(k, k) < 0;
+    return neg;
+  }
+};
+}  // namespace
+
+TEST_CASE(
+    "With the junction graded and the NF stopping short of the HF, every case of the 15-90 deg sweep "
+    "solves, by the active set alone",
+    "[ddm][contact][junction]") {
+  // Uniform mesh (6 rows, as the dissertation's builder): at 15 deg every one of the 12 NF
+  // elements has a negative Schur diagonal (the whole NF lies within one HF element of the HF)
+  // and the case at 1.431e7 Pa has no solution. Graded (element size <= its distance from the
+  // other fracture, c = 1) with a 0.4 m gap: no negative diagonal at any angle, and all 30 cases
+  // solve without Lemke or the branch and bound.
+  const std::vector<double> sweep{1.379e7, 1.396e7, 1.413e7, 1.414e7, 1.431e7};
+  {
+    NaturalFractureCrossing::Params p;
+    p.element_size = p.hydraulic_height / 6;
+    p.natural_length = 24.384;
+    p.angle_deg = 15.0;
+    const FractureNetwork net = NaturalFractureCrossing::build(p);
+    const MatX A = assemble_influence_matrix(net.elements, ElasticMedium(1.06e10, 0.25));
+    const VecX b =
+        traction_boundary_condition(net.elements, std::vector<double>(net.elements.size(), 1.413e7),
+                                    RemoteStress{1.379e7, 1.431e7, 2.0e7});
+    CHECK_THROWS_WITH(solve_with_non_penetration(A, b, net.natural_mask()),
+                      Catch::Contains("has no solution") && Catch::Contains("12 of 12 elements"));
+  }
+  for (double angle : {15.0, 30.0, 45.0, 60.0, 75.0, 90.0}) {
+    const GradedProbe pr(angle, 6, 1.0, 0.4);
+    const auto mask = pr.net.natural_mask();
+    CHECK(pr.negative_schur_diagonals(1.431e7) == 0);
+    for (double sH : sweep) {
+      INFO("angle " << angle << " deg, sigma_Hmax " << sH << " Pa");
+      const VecX b = pr.rhs(sH);
+      const auto s = solve_with_non_penetration(pr.A, b, mask);
+      const VecX& D = s.displacement_discontinuity;
+      const ContactResiduals c = contact_residuals(pr.A * D, b, mask, D);
+      CHECK(s.lemke_pivots == 0);
+      CHECK(s.search_nodes == 0);
+      CHECK(c.negative_opening == 0.0);
+      CHECK(c.negative_pressure <= 1e-12);
+      CHECK(c.complementarity <= 1e-10);
+      CHECK(c.equilibrium <= 1e-10);
+    }
+  }
+}
+
+TEST_CASE("The junction treatment at the issue's probe resolution (H1/12): no negative Schur diagonal",
+          "[ddm][contact][junction]") {
+  // The uniform H1/12 mesh at 15 deg: 48 of 48 negative, 1.431e7 Pa proven infeasible.
+  const GradedProbe pr(15.0, 12, 1.0, 0.4);
+  CHECK(pr.negative_schur_diagonals(1.431e7) == 0);
+  const VecX b = pr.rhs(1.431e7);
+  const auto s = solve_with_non_penetration(pr.A, b, pr.net.natural_mask());
+  CHECK(s.search_nodes == 0);
+  const VecX& D = s.displacement_discontinuity;
+  CHECK(contact_residuals(pr.A * D, b, pr.net.natural_mask(), D).worst() <= 1e-10);
+}
+
+TEST_CASE("NaturalFractureCrossing rejects a junction treatment outside its range",
+          "[ddm][contact][junction]") {
+  NaturalFractureCrossing::Params p;
+  p.junction_grading = 1.5;
+  CHECK_THROWS_WITH(NaturalFractureCrossing::build(p), Catch::Contains("junction_grading = 1.5"));
+  p.junction_grading = 0.5;
+  p.junction_gap = 0.0;
+  CHECK_THROWS_WITH(NaturalFractureCrossing::build(p), Catch::Contains("junction_gap = 0"));
+  p.junction_gap = 4.0;  // more than L3 / 2 = 3.048 m
+  CHECK_THROWS_WITH(NaturalFractureCrossing::build(p), Catch::Contains("junction_gap = 4"));
+}

@@ -67,6 +67,15 @@ struct NaturalFractureCrossing {
     double angle_deg = 60.0;           ///< theta, NF strike relative to the HF [deg], in (0, 180)
     double element_size = 60.96 / 20;  ///< h, target element edge [m]
     bool include_natural = true;       ///< false: the hydraulic fracture alone
+    /// Junction treatment (docs/ddm.md, "Acute junctions"). 0: the uniform mesh of the
+    /// dissertation. c in (0, 1]: both fractures are graded toward the intersection line so
+    /// that an element's size across the junction is at most c times its distance from the
+    /// other fracture (NF element k spans [g r^k, g r^(k+1)] from the junction, r = 1 + c sin
+    /// theta; the HF is cut at the projections of those edges), and the NF stops short of the
+    /// HF by the gap g = junction_gap (an uncracked ligament: the innermost element, whose
+    /// collocation point is always within c of the HF, is left out).
+    double junction_grading = 0.0;
+    double junction_gap = 0.1;  ///< g [m], used when junction_grading > 0
   };
 
   /// Set L1, L2 from a total length and the dimensionless location L1 / (L1 + L2).
@@ -89,33 +98,68 @@ struct NaturalFractureCrossing {
       require_in_range(c, "natural_height", p.natural_height, 0.0, p.hydraulic_height, Bound::open);
       require_in_range(c, "angle_deg", p.angle_deg, 0.0, 180.0, Bound::open, Bound::open);
       require_in_range(c, "natural_offset", p.natural_offset, 0.0, p.hydraulic_height - p.natural_height);
+      require_in_range(c, "junction_grading", p.junction_grading, 0.0, 1.0);
+      if (p.junction_grading > 0)
+        require_in_range(c, "junction_gap", p.junction_gap, 0.0, p.natural_length / 2, Bound::open,
+                         Bound::open);
     }
     // The two-line special case of the general builder: the HF with an element edge at X = L1,
     // and (optionally) the NF centred on the intersection (cut there automatically).
     const double L1 = p.hydraulic_length_1, L = p.hydraulic_length_1 + p.hydraulic_length_2;
+    const bool graded = p.include_natural && p.junction_grading > 0;
+    std::vector<double> hf_cuts{L1 - L / 2}, nf_cuts;  // NF: distances from the junction
+    const double t = p.angle_deg * pi / 180, half = p.natural_length / 2;
+    if (graded) {
+      const double r = 1 + p.junction_grading * std::sin(t);
+      for (double s = p.junction_gap; s < half * (1 - 1e-9); s *= r) {
+        nf_cuts.push_back(s);
+        const double x = s * std::abs(std::cos(t));
+        if (x > 1e-9 * L) {
+          if (L1 + x < L) hf_cuts.push_back(L1 - L / 2 + x);
+          if (L1 - x > 0) hf_cuts.push_back(L1 - L / 2 - x);
+        }
+      }
+    }
     std::vector<RectangularFracture> f{{Vec3(L / 2, 0, p.hydraulic_height / 2),
                                         Vec3::UnitX(),
                                         Vec3::UnitZ(),
                                         L,
                                         p.hydraulic_height,
                                         FractureKind::hydraulic,
-                                        {L1 - L / 2},
+                                        hf_cuts,
                                         {}}};
-    if (p.include_natural)
-      f.push_back(RectangularFracture::vertical(Vec3(L1, 0, p.natural_offset + p.natural_height / 2),
-                                                p.angle_deg, p.natural_length, p.natural_height));
+    const Vec3 junction(L1, 0, p.natural_offset + p.natural_height / 2);
+    if (graded) {  // two branches from the gap outwards, each along the strike
+      const Vec3 e(std::cos(t), std::sin(t), 0.0);
+      const double len = half - p.junction_gap, mid = p.junction_gap + len / 2;
+      for (int side : {1, -1}) {
+        RectangularFracture b =
+            RectangularFracture::vertical(junction + side * mid * e, p.angle_deg, len, p.natural_height);
+        for (double s : nf_cuts)
+          if (s > p.junction_gap * (1 + 1e-9)) b.length_cuts.push_back(side * (s - mid));
+        f.push_back(std::move(b));
+      }
+    } else if (p.include_natural) {
+      f.push_back(RectangularFracture::vertical(junction, p.angle_deg, p.natural_length, p.natural_height));
+    }
     FractureNetwork net = build_fracture_network(f, {p.element_size, true});
     // Section 7.3.1's columns: the HF column left of X = L1, the NF columns either side of it.
     const MeshedFracture& hf = net.fractures[0];
     Index i1 = 0;
     while (hf.length_edges[static_cast<std::size_t>(i1 + 1)] < L1 - L / 2 - 1e-9 * L) ++i1;
     for (Index k = 0; k < hf.n_height; ++k) net.hydraulic_column.push_back(hf.element(i1, k));
-    if (p.include_natural) {
+    if (graded) {  // the columns at the gap
+      const MeshedFracture &plus = net.fractures[1], &minus = net.fractures[2];
+      for (Index k = 0; k < plus.n_height; ++k) {
+        net.natural_column_minus.push_back(minus.element(minus.n_length - 1, k));
+        net.natural_column_plus.push_back(plus.element(0, k));
+      }
+    } else if (p.include_natural) {
       const MeshedFracture& nf = net.fractures[1];
-      const Index half = nf.n_length / 2;  // the cut at the centre splits it evenly
+      const Index mid = nf.n_length / 2;  // the cut at the centre splits it evenly
       for (Index k = 0; k < nf.n_height; ++k) {
-        net.natural_column_minus.push_back(nf.element(half - 1, k));
-        net.natural_column_plus.push_back(nf.element(half, k));
+        net.natural_column_minus.push_back(nf.element(mid - 1, k));
+        net.natural_column_plus.push_back(nf.element(mid, k));
       }
     }
     return net;
