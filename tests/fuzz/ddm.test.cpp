@@ -57,6 +57,8 @@ TEST_CASE("Fuzz: invalid Figure 7.3 geometries are rejected, naming the paramete
   P valid;
   valid.natural_height = 30.48;  // so that natural_offset has a range [0, 30.48]
   valid.element_size = valid.hydraulic_height / 4;
+  valid.junction_grading = 1.0;  // the junction treatment on, so that junction_gap is checked
+  valid.junction_gap = 0.4;
   ParamFuzz<P> fuzz("NaturalFractureCrossing", valid);
   fuzz.positive("hydraulic_length_1", &P::hydraulic_length_1)
       .positive("hydraulic_length_2", &P::hydraulic_length_2)
@@ -68,7 +70,10 @@ TEST_CASE("Fuzz: invalid Figure 7.3 geometries are rejected, naming the paramete
       .in_range("angle_deg", &P::angle_deg, 0.0, 180.0)
       .invalid_values("angle_deg", &P::angle_deg, {0.0, 180.0})
       .positive("element_size", &P::element_size)
-      .invalid_values("element_size", &P::element_size, {1e-9});  // 1e10 elements per edge
+      .invalid_values("element_size", &P::element_size, {1e-9})  // 1e10 elements per edge
+      .in_range("junction_grading", &P::junction_grading, 0.0, 1.0)
+      .in_range("junction_gap", &P::junction_gap, 0.0, 3.048)
+      .invalid_values("junction_gap", &P::junction_gap, {0.0, 3.048});
   fuzz.run([](const P& p) { (void)NaturalFractureCrossing::build(p); });
 }
 
