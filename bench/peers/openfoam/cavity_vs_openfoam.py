@@ -13,9 +13,17 @@ The last line reads
     speedup=X error_ours=Y error_openfoam=Z
 for the largest N (errors against Ghia: max over both centrelines; the rows give u and v too).
 
+Pressure solver of icoFoam (--pressure-solver, one or more): GAMG (default; what an OpenFOAM user
+picks on a 128^2 mesh: GaussSeidel smoother, faceAreaPair agglomeration, the tutorials'
+tolerances p 1e-6 relTol 0.05, pFinal relTol 0, U smoothSolver symGaussSeidel 1e-5) or PCG (DIC
+preconditioner, same tolerances; the cavity tutorial's choice). With several solvers, one row per
+(N, solver); the last lines refer to the first solver named.
+
 Usage: cavity_vs_openfoam.py --example <path to example_04_cavity> [--n 64 128] [--t-end 10]
-                             [--courant 0.5] [--work DIR]
-Both wall times are measured here around the whole process (start-up, mesh and I/O included).
+                             [--courant 0.5] [--pressure-solver GAMG PCG] [--work DIR]
+Both codes are timed around the whole process (start-up, mesh and I/O included): wall time and
+CPU time (user + sys of the child processes). The speedup is the CPU-time ratio (the machine is
+shared; CPU time is the less noisy of the two for single-threaded runs); the wall ratio is in the row.
 """
 import argparse
 import csv
@@ -92,7 +100,23 @@ def marchi_error(u_line, v_line):
     return e
 
 
-def write_case(case, n, re, t_end, courant):
+PRESSURE_SOLVERS = {
+    "GAMG": "solver GAMG; smoother GaussSeidel; tolerance 1e-06; relTol 0.05;",
+    "PCG": "solver PCG; preconditioner DIC; tolerance 1e-06; relTol 0.05;",
+}
+
+
+def run_timed(cmd, **kw):
+    """Run cmd; return (wall seconds, CPU seconds user + sys of the child)."""
+    r0 = os.times()
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, **kw)
+    wall = time.perf_counter() - t0
+    r1 = os.times()
+    return wall, (r1.children_user - r0.children_user) + (r1.children_system - r0.children_system)
+
+
+def write_case(case, n, re, t_end, courant, pressure_solver="GAMG"):
     os.makedirs(os.path.join(case, "system"))
     os.makedirs(os.path.join(case, "constant"))
     os.makedirs(os.path.join(case, "0"))
@@ -130,7 +154,7 @@ snGradSchemes { default orthogonal; }
         "system/fvSolution": ("dictionary", "fvSolution", """
 solvers
 {
-    p { solver PCG; preconditioner DIC; tolerance 1e-06; relTol 0.05; }
+    p { """ + PRESSURE_SOLVERS[pressure_solver] + """ }
     pFinal { $p; relTol 0; }
     U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-05; relTol 0; }
 }
@@ -206,6 +230,8 @@ def main():
     ap.add_argument("--re", type=int, default=100)
     ap.add_argument("--t-end", type=float, default=10.0)
     ap.add_argument("--courant", type=float, default=0.5)
+    ap.add_argument("--pressure-solver", nargs="+", choices=sorted(PRESSURE_SOLVERS), default=["GAMG"],
+                    help="icoFoam pressure solver(s); the last lines refer to the first one")
     ap.add_argument("--work", default=None, help="folder for the cases (default: a temporary one)")
     args = ap.parse_args()
     for tool in ("blockMesh", "icoFoam"):
@@ -217,49 +243,51 @@ def main():
     env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     last = None
     print(f"# lid-driven cavity Re={args.re}, t_end={args.t_end}, Courant={args.courant}; work folder {work}")
-    print("n,ours_wall_s,openfoam_wall_s,speedup,error_ours,error_openfoam,"
-          "error_u_ours,error_v_ours,error_u_openfoam,error_v_openfoam"
+    print(f"# load average before: {os.getloadavg()[0]:.2f}")
+    print("n,pressure_solver,ours_wall_s,ours_cpu_s,openfoam_wall_s,openfoam_cpu_s,speedup_cpu,speedup_wall,"
+          "error_ours,error_openfoam,error_u_ours,error_v_ours,error_u_openfoam,error_v_openfoam"
           + (",error_marchi_ours,error_marchi_openfoam" if args.re == 100 else ""))
     for n in args.n:
         # ours
         out = os.path.join(work, f"ours_{n}")
         os.makedirs(out, exist_ok=True)
-        t0 = time.perf_counter()
-        subprocess.run([args.example, "--n", str(n), "--re", str(args.re), "--t-end", str(args.t_end),
-                        "--dt", repr(args.courant / n), "--no-plot", "--out", out],
-                       check=True, stdout=subprocess.DEVNULL)
-        t_ours = time.perf_counter() - t0
+        w_ours, c_ours = run_timed([args.example, "--n", str(n), "--re", str(args.re), "--t-end",
+                                    str(args.t_end), "--dt", repr(args.courant / n), "--no-plot", "--out", out],
+                                   stdout=subprocess.DEVNULL)
         lu = read_line(os.path.join(out, "u_vertical_centerline.csv"))
         lv = read_line(os.path.join(out, "v_horizontal_centerline.csv"))
         lu = ([0.0] + lu[0] + [1.0], [0.0] + lu[1] + [1.0])
         lv = ([0.0] + lv[0] + [1.0], [0.0] + lv[1] + [0.0])
         eu_ours, ev_ours = ghia_error(lu, lv, args.re)
         e_ours = max(eu_ours, ev_ours)
-        # OpenFOAM
-        case = os.path.join(work, f"openfoam_{n}")
-        if os.path.exists(case):
-            shutil.rmtree(case)
-        write_case(case, n, args.re, args.t_end, args.courant)
-        t0 = time.perf_counter()
-        with open(os.path.join(case, "log.blockMesh"), "w") as log:
-            subprocess.run(["blockMesh", "-case", case], check=True, stdout=log, stderr=subprocess.STDOUT, env=env)
-        with open(os.path.join(case, "log.icoFoam"), "w") as log:
-            subprocess.run(["icoFoam", "-case", case], check=True, stdout=log, stderr=subprocess.STDOUT, env=env)
-        t_of = time.perf_counter() - t0
-        tdir = "%g" % args.t_end
-        vals = read_openfoam_u(os.path.join(case, tdir, "U"), n)
-        ou, ov = openfoam_lines(vals, n)
-        eu_of, ev_of = ghia_error(ou, ov, args.re)
-        e_of = max(eu_of, ev_of)
-        speedup = t_of / t_ours
-        row = (f"{n},{t_ours:.3f},{t_of:.3f},{speedup:.2f},{e_ours:.5f},{e_of:.5f},"
-               f"{eu_ours:.5f},{ev_ours:.5f},{eu_of:.5f},{ev_of:.5f}")
-        conv = None
-        if args.re == 100:
-            conv = (marchi_error(lu, lv), marchi_error(ou, ov))
-            row += f",{conv[0]:.5f},{conv[1]:.5f}"
-        print(row, flush=True)
-        last = (speedup, e_ours, e_of, conv)
+        for solver_i, solver in enumerate(args.pressure_solver):
+            case = os.path.join(work, f"openfoam_{solver}_{n}")
+            if os.path.exists(case):
+                shutil.rmtree(case)
+            write_case(case, n, args.re, args.t_end, args.courant, solver)
+            w_of = c_of = 0.0
+            for tool in ("blockMesh", "icoFoam"):
+                with open(os.path.join(case, f"log.{tool}"), "w") as log:
+                    w, c = run_timed([tool, "-case", case], stdout=log, stderr=subprocess.STDOUT, env=env)
+                w_of += w
+                c_of += c
+            tdir = "%g" % args.t_end
+            vals = read_openfoam_u(os.path.join(case, tdir, "U"), n)
+            ou, ov = openfoam_lines(vals, n)
+            eu_of, ev_of = ghia_error(ou, ov, args.re)
+            e_of = max(eu_of, ev_of)
+            speedup = c_of / c_ours
+            row = (f"{n},{solver},{w_ours:.3f},{c_ours:.3f},{w_of:.3f},{c_of:.3f},{speedup:.2f},"
+                   f"{w_of / w_ours:.2f},{e_ours:.5f},{e_of:.5f},"
+                   f"{eu_ours:.5f},{ev_ours:.5f},{eu_of:.5f},{ev_of:.5f}")
+            conv = None
+            if args.re == 100:
+                conv = (marchi_error(lu, lv), marchi_error(ou, ov))
+                row += f",{conv[0]:.5f},{conv[1]:.5f}"
+            print(row, flush=True)
+            if solver_i == 0:
+                last = (speedup, e_ours, e_of, conv)
+    print(f"# load average after: {os.getloadavg()[0]:.2f}")
     if last[3] is not None:
         print(f"converged_reference=marchi2009 error_ours={last[3][0]:.5f} error_openfoam={last[3][1]:.5f}")
     print(f"speedup={last[0]:.2f} error_ours={last[1]:.5f} error_openfoam={last[2]:.5f}")
