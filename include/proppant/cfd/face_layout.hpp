@@ -92,6 +92,19 @@ class FaceLayout {
 
   bool masked() const { return masked_; }
   std::uint8_t flag(int c, Index q) const { return flag_[c][q]; }
+  /// Whether face q of component c is fixed by the solid mask (touches a solid cell), as opposed
+  /// to a box-face boundary value: the faces that carry the solid's velocity.
+  bool solid_face(int c, Index q) const {
+    return masked_ && solid_face_[c][static_cast<std::size_t>(q)] != 0;
+  }
+  /// Re-flag the faces for a new solid mask (same grid and box); bumps mask_version().
+  void set_mask(const SolidMask& mask) {
+    masked_ = mask.fluid_cells() >= 0 && mask.any();
+    build(mask);
+    ++mask_version_;
+  }
+  /// Incremented by every set_mask() (lets derived data know when to refresh).
+  long mask_version() const { return mask_version_; }
   bool is_solid(Index q) const { return masked_ && cell_solid_[static_cast<std::size_t>(q)] != 0; }
   Index fluid_cells() const { return fluid_cell_count_; }
 
@@ -177,10 +190,12 @@ class FaceLayout {
 
     for (int c = 0; c < 3; ++c) {
       const Index sc = stride_[c];
+      solid_face_[c].assign(masked_ ? total : 0, 0);
       for_faces(c, true, [&](Index i, Index j, Index k, Index q) {
         const std::array<Index, 3> idx{i, j, k};
         std::uint8_t fl = FaceFlag::active;
-        if (!periodic_[c] && (idx[c] == 0 || idx[c] == n_[c])) {
+        const bool box_face = !periodic_[c] && (idx[c] == 0 || idx[c] == n_[c]);
+        if (box_face) {
           fl = open(c, idx[c] == 0 ? 0 : 1) ? FaceFlag::outflow : FaceFlag::fixed;
         }
         if (masked_) {
@@ -193,6 +208,7 @@ class FaceLayout {
           } else if (s_hi || s_lo) {
             fl = FaceFlag::fixed;
           }
+          if ((s_hi || s_lo) && !box_face) solid_face_[c][static_cast<std::size_t>(q)] = 1;
         }
         flag_[c][q] = fl;
       });
@@ -204,8 +220,10 @@ class FaceLayout {
   std::array<std::array<PressureCondition, 2>, 3> pressure_{};
   std::array<Field3<std::uint8_t>, 3> flag_;
   std::vector<std::uint8_t> cell_solid_;
+  std::array<std::vector<std::uint8_t>, 3> solid_face_;  // 1: flagged by the mask
   Index fluid_cell_count_ = 0;
   bool masked_ = false;
+  long mask_version_ = 0;
   std::array<Index, 3> stride_{};  // storage strides
   std::array<Index, 3> es_{};      // stencil offsets (0 along trivial axes)
   std::array<bool, 3> trivial_{};

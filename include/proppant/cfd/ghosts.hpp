@@ -62,6 +62,13 @@ class GhostFiller {
   GhostFiller(const MacGrid& grid, const BoxBoundary& bc, const FaceLayout& layout)
       : grid_(grid), bc_(bc), l_(layout) {}
 
+  /// Whether a face prescribes a velocity that may vary in time (Inflow).
+  bool has_inflow() const {
+    for (int f = 0; f < 6; ++f)
+      if (std::holds_alternative<Inflow>(bc_[static_cast<Face>(f)])) return true;
+    return false;
+  }
+
   /// Periodic wrap of a face or cell field along axis a: index -1 <- n-1, n <- 0, n+1 <- 1.
   void wrap(Field3<double>& fld, int a) const {
     const Index sa = l_.stride(a);

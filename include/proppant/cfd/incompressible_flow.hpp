@@ -46,11 +46,13 @@
 #include "proppant/cfd/fft_poisson.hpp"
 #include "proppant/cfd/flow_monitor.hpp"
 #include "proppant/cfd/ghosts.hpp"
+#include "proppant/cfd/immersed_momentum.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/projection.hpp"
 #include "proppant/cfd/solid_mask.hpp"
+#include "proppant/cfd/solid_state.hpp"
 #include "proppant/cfd/stencils.hpp"
 #include "proppant/cfd/turbulence.hpp"
 #include "proppant/cfd/viscosity_field.hpp"
@@ -75,6 +77,12 @@ struct FlowParams {
   /// Solve the Crank-Nicolson systems with the direct FFT solver where the conditions allow it
   /// (constant viscosity, no mask, no outflow face normal to the component); CG otherwise.
   bool direct_momentum_solve = true;
+  /// How a solid mask is solved (solid_mask.hpp): exact masked Krylov solves, or the immersed
+  /// treatment with the box FFT solvers (about the cost of an unmasked step).
+  SolidTreatment solid_treatment = SolidTreatment::exact;
+  /// Immersed treatment: largest viscous number eta dt / (rho h_min^2) of the one-FFT-solve
+  /// momentum increment; above it, FFT-preconditioned CG (immersed_momentum.hpp), (0, inf).
+  double immersed_viscous_limit = 0.5;
 };
 
 /// Diagnostics of the last step.
@@ -83,6 +91,7 @@ struct StepReport {
   double courant = 0.0;         ///< max sum_a |u_a| dt / h_a [-]
   int momentum_iterations = 0;  ///< CG iterations, summed over components
   int pressure_iterations = 0;  ///< 0 for the direct FFT solve
+  double solid_slip = 0.0;      ///< immersed treatment: max |u - u_solid| on solid faces after the step [m/s]
 };
 
 /// A forcing that does nothing (step(dt) without a hook).
@@ -110,7 +119,9 @@ class IncompressibleFlow {
         viscosity_(grid_, std::move(fluid), std::move(turbulence)),
         projection_(grid_, bc_, layout_, params_.planning,
                     CgParams{params_.pressure_tolerance, params_.pressure_max_iterations}),
-        momentum_(grid_, layout_, constant_viscosity_ && !layout_.masked() && params_.direct_momentum_solve,
+        momentum_(grid_, layout_,
+                  constant_viscosity_ && params_.direct_momentum_solve &&
+                      (!layout_.masked() || params_.solid_treatment == SolidTreatment::immersed),
                   params_.planning, CgParams{params_.momentum_tolerance, params_.momentum_max_iterations}) {
     for (int c = 0; c < 3; ++c) {
       u_[c] = grid_.make_field();
@@ -122,6 +133,7 @@ class IncompressibleFlow {
     rhs_ = grid_.make_field();
     ghosts().pressure(p_, false);
     ghosts().velocity_all(u_, 0.0);
+    solid_.init(layout_);
   }
 
   // ---- access -------------------------------------------------------------------------------
@@ -147,6 +159,18 @@ class IncompressibleFlow {
     return layout_.flag(c, layout_.linear(i, j, k)) == FaceFlag::active;
   }
   bool is_solid_cell(Index i, Index j, Index k) const { return mask_.solid(i, j, k); }
+  /// The solid mask in use.
+  const SolidMask& solid_mask() const { return mask_; }
+
+  /// Replace the solid mask between steps (static geometry set later, or a body that moves),
+  /// optionally with the solid's velocity (default at rest). FFT plans, pressure, time history
+  /// and controller state are kept; see solid_state.hpp for what happens on the faces and cells
+  /// that change side. Throws InvalidParameter for a mask of another grid or without fluid.
+  void set_solid_mask(SolidMask mask, SolidVelocity velocity = {}) {
+    solid_.replace(grid_, bc_, layout_, momentum_, mask, std::move(velocity), u_, p_, expl_old_, time_,
+                   params_.solid_treatment == SolidTreatment::exact);
+    mask_ = std::move(mask);
+  }
 
   /// Set the drive of a periodic slot (validated against the face conditions).
   void set_drive(PeriodicDrive drive) { drive_.set(std::move(drive), layout_); }
@@ -215,7 +239,8 @@ class IncompressibleFlow {
     report_.time_step = dt;
     const GhostFiller gh = ghosts();
 
-    gh.velocity_all(u_, time_, false);  // keep the projected outlet velocities
+    if (immersed()) solid_.restore(u_);  // the box projection left a slip on the solid faces
+    gh.velocity_all(u_, time_, false);   // keep the projected outlet velocities
     update_dormant();
     // eta^{n+1/2} and the transposed stress at t^{n+1/2} (shear-dependent viscosity only).
     if constexpr (!constant_viscosity_)
@@ -241,15 +266,24 @@ class IncompressibleFlow {
       const Index sc = layout_.offset(c);
       // rhs = u^n + dt [AB2(E) + T^{n+1/2} - grad p / rho + f / rho] + (1 - theta) dt / rho D(u^n)
       const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.transposed_stress(c);
+      // The immersed solid treatment reuses D(u^n) for its residual (immersed_momentum.hpp).
+      FftPoissonSolver* box = immersed_box_solver(c);
+      Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
       layout_.for_active(c, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
         const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
         rhs[q] = uc[q] + dt * (w_new * e[q] + w_old * eold[q] + t + (fc[q] + fdrive - gp) / rho) +
                  (1.0 - theta) * dt / rho * dn;
+        if (dn_keep) (*dn_keep)[q] = dn;
       });
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
-      if (momentum_.direct(c)) {
+      if (box) {
+        const double nu_dt = viscosity_.eta_const() * dt / (rho * layout_.h_min() * layout_.h_min());
+        report_.momentum_iterations += solve_immersed_momentum(
+            momentum_, *box, layout_, gh, viscosity_, c, rhs, immersed_work_, theta * dt / rho,
+            viscosity_.eta_const(), t_new, nu_dt, params_.immersed_viscous_limit, u_[c]);
+      } else if (momentum_.direct(c)) {
         momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.eta_const(),
                                t_new, u_[c]);
       } else {
@@ -293,8 +327,9 @@ class IncompressibleFlow {
     gh.velocity_all(u_, time_, false);  // outlet faces set by the predictor
     // Rotational correction p += phi - theta eta div u* (constant eta).
     const double corr = constant_viscosity_ ? 0.5 * viscosity_.eta_const() : 0.0;
-    report_.pressure_iterations =
-        projection_.project(layout_, gh, u_, p_, dt, params_.density, update_pressure, corr, time_);
+    report_.pressure_iterations = projection_.project(layout_, gh, u_, p_, dt, params_.density,
+                                                      update_pressure, corr, time_, immersed());
+    report_.solid_slip = projection_.slip();
     // The projected outlet velocities are the result: keep them (no re-extrapolation).
     gh.velocity_all(u_, time_, false);
   }
@@ -336,10 +371,25 @@ class IncompressibleFlow {
       throw_invalid("IncompressibleFlow", "max_time_step", p.max_time_step, "(0, inf]");
     require_positive("IncompressibleFlow", "momentum_tolerance", p.momentum_tolerance);
     require_positive("IncompressibleFlow", "pressure_tolerance", p.pressure_tolerance);
+    require_positive("IncompressibleFlow", "immersed_viscous_limit", p.immersed_viscous_limit);
     return p;
   }
 
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
+
+  // The immersed solid treatment is in effect (a mask, and the parameter asks for it).
+  bool immersed() const { return layout_.masked() && params_.solid_treatment == SolidTreatment::immersed; }
+  // The box FFT solver that serves component c under the immersed treatment, or nullptr.
+  FftPoissonSolver* immersed_box_solver(int c) {
+    if constexpr (constant_viscosity_) {
+      if (immersed() && momentum_.box_solver(c)) {
+        if (immersed_work_.storage_size() == 0) immersed_work_ = grid_.make_field();
+        return momentum_.box_solver(c);
+      }
+    }
+    (void)c;
+    return nullptr;
+  }
 
   // The first adaptive step of a shear-dependent fluid needs eta from the initial field.
   void prime_viscosity() {
@@ -377,7 +427,8 @@ class IncompressibleFlow {
   MomentumSolver momentum_;
   DriveControl drive_;
   VelocityField u_, force_, expl_old_, expl_new_;
-  Field3<double> p_, rhs_;
+  Field3<double> p_, rhs_, immersed_work_;
+  SolidState solid_;
   std::array<bool, 3> dormant_{};
   double time_ = 0.0;
   long steps_ = 0;

@@ -66,25 +66,40 @@ class MomentumSolver {
  public:
   MomentumSolver() = default;
 
-  /// \param direct build the FFT solvers where the layout allows them (the caller decides
-  ///        whether the viscosity is constant and the box unmasked)
+  /// \param direct build the FFT solvers where the box faces allow them
+  ///        (the caller decides whether the viscosity is constant); a masked layout is solved by
+  ///        CG, and the FFT solvers of the box then serve the immersed solid treatment
+  ///        (immersed_momentum.hpp) and survive a mask change (relayout)
   MomentumSolver(const MacGrid& grid, const FaceLayout& L, bool direct, FftPlanning planning, CgParams cg)
       : cg_(cg) {
     if (direct)
       for (int c = 0; c < 3; ++c) make_helmholtz_solver(L, c, planning);
+    for (int c = 0; c < 3; ++c)
+      if (helmholtz_[c] && bc_work_.storage_size() == 0) bc_work_ = grid.make_field();
+    cg_work_ = grid.make_field();
+    relayout(L);
+  }
+
+  /// Follow a change of the solid mask (FaceLayout::set_mask): the CG unknowns are re-listed;
+  /// FFT plans are kept.
+  void relayout(const FaceLayout& L) {
+    masked_ = L.masked();
     for (int c = 0; c < 3; ++c) {
-      if (helmholtz_[c]) {
-        if (bc_work_.storage_size() == 0) bc_work_ = grid.make_field();
-        continue;
-      }
-      if (cg_work_.storage_size() == 0) cg_work_ = grid.make_field();
+      free_[c].clear();
+      if (direct(c)) continue;
       free_[c].assign(static_cast<std::size_t>(L.storage_size()), 0);
       L.for_active(c, [&](Index q) { free_[c][static_cast<std::size_t>(q)] = 1; });
     }
   }
 
-  /// Whether component c is solved by FFT.
-  bool direct(int c) const { return helmholtz_[c].has_value(); }
+  /// Whether component c is solved by FFT (an FFT solver exists and the layout is unmasked).
+  bool direct(int c) const { return helmholtz_[c].has_value() && !masked_; }
+  /// The FFT solver of the box for component c, or nullptr (outflow normal faces, variable
+  /// viscosity, direct solves switched off).
+  FftPoissonSolver* box_solver(int c) { return helmholtz_[c] ? &*helmholtz_[c] : nullptr; }
+  /// The CG unknowns of component c (1 = free), the work field and the CG controls.
+  const std::vector<char>& free(int c) const { return free_[c]; }
+  Field3<double>& cg_work() { return cg_work_; }
   const CgParams& cg_params() const { return cg_; }
 
   /// Direct solve of (I - beta D_c) x = rhs for a constant viscosity eta; x gets the solution
@@ -138,6 +153,11 @@ class MomentumSolver {
     Field3<double>& bc_only = cg_work_;
     bc_only.fill(0.0);
     ghosts.velocity(c, bc_only, t, false);
+    // A moving solid's faces carry its velocity (held in x): boundary data too.
+    if (L.masked())
+      L.for_faces(c, true, [&](Index, Index, Index, Index q) {
+        if (L.solid_face(c, q)) bc_only[q] = x[q];
+      });
     b_.setZero(n);
     x_.setZero(n);
     L.for_active(c, [&](Index q) {
@@ -187,8 +207,9 @@ class MomentumSolver {
   CgParams cg_;
   std::array<std::optional<FftPoissonSolver>, 3> helmholtz_;
   std::array<std::vector<char>, 3> free_;  // CG components only
-  Field3<double> bc_work_;                 // direct solves: boundary values only
-  Field3<double> cg_work_;                 // iterative solves: boundary values, then the operator's scratch
+  bool masked_ = false;
+  Field3<double> bc_work_;  // direct solves: boundary values only
+  Field3<double> cg_work_;  // iterative solves: boundary values, then the operator's scratch
   VecX b_, x_;
 };
 

@@ -8,10 +8,21 @@
 ///
 /// phi: Dirichlet (0) on open faces, Neumann where the normal velocity is prescribed, periodic.
 /// Without a mask L is the box Laplacian, solved directly by FFT (fft_poisson.hpp). With a solid
-/// mask it is the masked Laplacian (no flux through faces touching solids), solved by conjugate
-/// gradients (core/solvers/conjugate_gradient.hpp) on the fluid cells, preconditioned by the FFT
-/// solve of the unmasked box; a singular operator (no open face) has the fluid mean removed from
-/// the right-hand side and from every preconditioned residual.
+/// mask, two treatments (SolidTreatment, solid_mask.hpp):
+///   - exact: L is the masked Laplacian (no flux through faces touching solids), solved by
+///     conjugate gradients (core/solvers/conjugate_gradient.hpp) on the fluid cells,
+///     preconditioned by the FFT solve of the unmasked box; a singular operator (no open face)
+///     has the fluid mean removed from the right-hand side and from every preconditioned
+///     residual. The solid faces keep their velocity exactly; div u = 0 in every fluid cell.
+///   - immersed: the box Laplacian over every cell, solids included, by one FFT solve; every
+///     face but the box's own boundary faces is corrected, so div u = 0 in every cell, fluid or
+///     solid, to round-off, and the solid faces leave the step with the slip -dt grad phi / rho
+///     (reported: slip()), which the predictor of the next step removes again. phi is the
+///     pressure increment, so the slip is O(dt^2 dp/dt) and vanishes in a steady state, whose
+///     fluid velocity and pressure are then those of the exact treatment.
+///
+/// The flow-rate controller's response (drive_control.hpp) uses solve_potential(), the same
+/// solve without the density and step scaling.
 
 #include <algorithm>
 #include <array>
@@ -115,42 +126,76 @@ class Projection {
   FftPoissonSolver& poisson() { return poisson_; }
 
   /// Project u (ghosts filled) with step dt [s]; with update_pressure, p += phi - corr div u*
-  /// (corr = eta / 2 for a constant viscosity, else 0). Returns the Krylov iterations (0: FFT).
+  /// (corr = eta / 2 for a constant viscosity, else 0). immersed selects the box solve for a
+  /// masked layout (see the file comment). Returns the Krylov iterations (0: FFT).
   int project(const FaceLayout& L, const GhostFiller& ghosts, VelocityField& u, Field3<double>& p, double dt,
-              double density, bool update_pressure, double corr, double time) {
+              double density, bool update_pressure, double corr, double time, bool immersed = false) {
     const double rho = density;
+    const bool box = !L.masked() || immersed;
     // rhs = rho / dt div u*, packed for the solver.
     double* f = poisson_.data();
     const Index nx = L.n(0), ny = L.n(1);
     const double scale = rho / dt;
     L.for_cells([&](Index i, Index j, Index k, Index q) {
-      const double d = L.is_solid(q) ? 0.0 : stencil::divergence(L, u, q);
+      const double d = (!box && L.is_solid(q)) ? 0.0 : stencil::divergence(L, u, q);
       div_star_[q] = d;
       f[i + nx * (j + ny * k)] = scale * d;
     });
     int iterations = 0;
-    if (L.masked()) {
+    if (!box) {
       iterations = solve_masked(L, ghosts, time);
     } else {
       poisson_.solve();
     }
     L.for_cells([&](Index i, Index j, Index k, Index) { phi_(i, j, k) = f[i + nx * (j + ny * k)]; });
     ghosts.pressure(phi_, true);
+    slip_ = 0.0;
     for (int c = 0; c < 3; ++c) {
       const double coef = dt / (rho * L.h(c));
       const Index sc = L.offset(c);
       Field3<double>& uc = u[c];
       L.for_faces(c, false, [&](Index, Index, Index, Index q) {
         const auto fl = L.flag(c, q);
-        if (fl == FaceFlag::active || fl == FaceFlag::outflow) uc[q] -= coef * (phi_[q] - phi_[q - sc]);
+        if (fl == FaceFlag::active || fl == FaceFlag::outflow) {
+          uc[q] -= coef * (phi_[q] - phi_[q - sc]);
+        } else if (box && L.solid_face(c, q)) {
+          const double du = coef * (phi_[q] - phi_[q - sc]);
+          uc[q] -= du;
+          slip_ = std::max(slip_, std::abs(du));
+        }
       });
     }
     if (update_pressure) {
       L.for_cells([&](Index, Index, Index, Index q) {
-        if (!L.is_solid(q)) p[q] += phi_[q] - corr * div_star_[q];
+        if (box || !L.is_solid(q)) p[q] += phi_[q] - corr * div_star_[q];
       });
       ghosts.pressure(p, false);
     }
+    return iterations;
+  }
+
+  /// max |u - u_solid| over the solid faces after the last projection [m/s] (0 for the exact
+  /// treatment and unmasked boxes).
+  double slip() const { return slip_; }
+
+  /// Solve L psi = div v (the projection's operator, no scaling) for a velocity field v with
+  /// filled ghosts; psi gets its ghosts (homogeneous). Returns the Krylov iterations.
+  int solve_potential(const FaceLayout& L, const GhostFiller& ghosts, const VelocityField& v,
+                      Field3<double>& psi, double time, bool immersed) {
+    const bool box = !L.masked() || immersed;
+    double* f = poisson_.data();
+    const Index nx = L.n(0), ny = L.n(1);
+    L.for_cells([&](Index i, Index j, Index k, Index q) {
+      f[i + nx * (j + ny * k)] = (!box && L.is_solid(q)) ? 0.0 : stencil::divergence(L, v, q);
+    });
+    int iterations = 0;
+    if (!box) {
+      iterations = solve_masked(L, ghosts, time);
+    } else {
+      poisson_.solve();
+    }
+    L.for_cells([&](Index i, Index j, Index k, Index) { psi(i, j, k) = f[i + nx * (j + ny * k)]; });
+    ghosts.pressure(psi, true);
     return iterations;
   }
 
@@ -174,6 +219,7 @@ class Projection {
       if (!L.is_solid(q)) b_[pk] = -(buf[pk] - mean);
     });
     x_.setZero(total);
+    if (scratch_.storage_size() == 0) scratch_ = phi_;  // a field of the grid's shape (mask set later)
     const detail::MaskedLaplacian op{&L, &ghosts, &scratch_};
     const detail::BoxPoissonPreconditioner pre{&L, &poisson_};
     const CgResult res = conjugate_gradient(op, b_, x_, cg_, pre);
@@ -193,6 +239,7 @@ class Projection {
   FftPoissonSolver poisson_;
   CgParams cg_;
   Field3<double> phi_, div_star_, scratch_;
+  double slip_ = 0.0;
   VecX b_, x_;
 };
 

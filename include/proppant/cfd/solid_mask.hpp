@@ -1,16 +1,21 @@
 #pragma once
 /// \file
-/// Fixed solid mask on the MAC grid from a signed-distance description of the geometry.
+/// Solid mask on the MAC grid from a signed-distance description of the geometry, and the two
+/// ways the flow engine treats it (SolidTreatment).
 ///
 /// Convention: the solid signed distance s(x) is negative inside solids and positive in the
 /// fluid; a cell is solid when s(cell centre) < 0 (staircase representation, cell-accurate).
-/// The flow engine imposes zero velocity on every face that touches a solid cell and uses a
-/// mirror ghost (wall half-way between the last fluid and first solid face) for tangential
-/// viscous fluxes, so walls aligned with cell faces are located to second order.
+/// The flow engine imposes the solid's velocity (zero, or a SolidVelocity given with the mask) on
+/// every face that touches a solid cell and uses a mirror ghost (wall half-way between the last
+/// fluid and first solid face, moving with the solid) for tangential viscous fluxes, so walls
+/// aligned with cell faces are located to second order. The mask can be replaced between steps
+/// (IncompressibleFlow::set_solid_mask) without rebuilding the engine: a static geometry set
+/// later, or a body that moves a cell at a time.
 /// Helpers build the dissertation's branched slot (6.2.1): a main slot plus an angled branch.
 /// Units: m.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -24,6 +29,21 @@ namespace proppant::cfd {
 
 /// A signed-distance function [m] of position [m].
 using SignedDistance = std::function<double(const Vec3&)>;
+
+/// Velocity of the solid [m/s] at a position [m] (e.g. a rigid body: v + omega x (x - x_c)).
+using SolidVelocity = std::function<Vec3(const Vec3&)>;
+
+/// How the flow engine solves around a solid mask (FlowParams::solid_treatment).
+///   - exact: masked operators throughout (momentum by conjugate gradients, pressure by
+///     conjugate gradients preconditioned with the box FFT solve): no flux through any solid
+///     face, solid velocity held exactly, div u = 0 in every fluid cell. Costs Krylov
+///     iterations per step (16-18 FFT solves for one sphere).
+///   - immersed: the same masked discretisation, solved with the FFT solvers of the box: the
+///     momentum in increment form (immersed_momentum.hpp) and one box Poisson solve over every
+///     cell (projection.hpp). div u = 0 in every cell to round-off; the solid faces carry a slip
+///     O(dt^2 dp/dt) after the step that vanishes in a steady state (then identical to exact).
+///     Costs about one unmasked step.
+enum class SolidTreatment { exact, immersed };
 
 /// Signed distance of the fluid slab |n . (x - centre)| <= width / 2 (negative inside the slab).
 inline SignedDistance slab_distance(Vec3 centre, Vec3 normal, double width) {
@@ -82,6 +102,11 @@ class SolidMask {
 
   /// True when at least one cell is solid.
   bool any() const { return any_; }
+  /// Cells per axis of the grid the mask was made for ({0, 0, 0} for the empty mask).
+  std::array<Index, 3> cells() const {
+    if (fluid_cells_ < 0) return {0, 0, 0};
+    return {solid_.nx(), solid_.ny(), solid_.nz()};
+  }
   Index fluid_cells() const { return fluid_cells_; }
   /// Solid indicator of cell (i, j, k) (interior indices only).
   bool solid(Index i, Index j, Index k) const { return any_ && solid_(i, j, k) != 0; }

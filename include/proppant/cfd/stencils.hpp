@@ -12,8 +12,9 @@
 ///                      (normal fluxes) and on edges (tangential fluxes)
 ///   transposed_stress  div(eta grad u^T)_c at c-face q (zero for constant eta and div u = 0)
 ///
-/// A face inside a solid (FaceFlag::solid_in) mirrors the centre value in tangential fluxes
-/// (wall half-way between the faces). Edge fields: family 3 - a - c holds the edges spanned by
+/// A face inside a solid (FaceFlag::solid_in) holds the solid's velocity w (0 for a fixed solid)
+/// and enters tangential fluxes as the mirror 2 w - x (the wall half-way between the faces,
+/// moving with w). Edge fields: family 3 - a - c holds the edges spanned by
 /// axes a and c (see viscosity_field.hpp). Units: those of the fields over m or m^2.
 
 #include <array>
@@ -69,14 +70,15 @@ inline double advection(const FaceLayout& L, const VelocityField& u, int c, Inde
   return sum;
 }
 
-/// Neighbour value for tangential fluxes: a face inside a solid mirrors the centre value.
+/// Neighbour value for tangential fluxes: a face inside a solid (holding the solid velocity w)
+/// gives the mirror 2 w - x[q] of the centre value.
 inline double neighbour(const FaceLayout& L, int c, const Field3<double>& x, Index qn, Index q) {
-  return L.masked() && L.flag(c, qn) == FaceFlag::solid_in ? -x[q] : x[qn];
+  return L.masked() && L.flag(c, qn) == FaceFlag::solid_in ? 2.0 * x[qn] - x[q] : x[qn];
 }
 
 /// Value of u_c at face q for a difference with face q_other (mirror if q is inside a solid).
 inline double pair_value(const FaceLayout& L, const Field3<double>& uc, int c, Index q, Index q_other) {
-  return L.masked() && L.flag(c, q) == FaceFlag::solid_in ? -uc[q_other] : uc[q];
+  return L.masked() && L.flag(c, q) == FaceFlag::solid_in ? 2.0 * uc[q] - uc[q_other] : uc[q];
 }
 
 /// eta div(grad x) at c-face q for a constant viscosity eta.
