@@ -300,9 +300,9 @@ class IncompressibleFlow {
   /// Stage 2 of a step: flow-rate control, projection (with the pressure update), time advance
   /// to t + dt and the stability check.
   void complete_step(double dt) {
-    drive_.apply_flow_rate_control(layout_, u_, dt, params_.density);
     time_ += dt;
     project(dt, true);
+    apply_flow_rate_control(dt);
     ++steps_;
     report_.courant = check_step(layout_, u_, dt, time_, steps_, params_.cfl_limit);
   }
@@ -389,6 +389,13 @@ class IncompressibleFlow {
     }
     (void)c;
     return nullptr;
+  }
+  void apply_flow_rate_control(double dt) {
+    const double corr = constant_viscosity_ ? 0.5 * viscosity_.eta_const() : 0.0;
+    const GhostFiller gh = ghosts();
+    drive_.apply_flow_rate_control(grid_, layout_, gh, projection_, u_, p_, dt, params_.density, corr, time_,
+                                   immersed());
+    gh.velocity_all(u_, time_, false);
   }
 
   // The first adaptive step of a shear-dependent fluid needs eta from the initial field.
