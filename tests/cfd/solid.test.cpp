@@ -274,3 +274,43 @@ TEST_CASE("A slot formed by the mask starts up like the Fourier-series solution 
   CHECK(errors[1] <= 1.2e-3);
   CHECK(std::abs(errors[1] - errors[0]) <= 0.05 * errors[0]);
 }
+
+TEST_CASE("A power-law slot with a cylinder gives the same steady flow under both treatments",
+          "[cfd][solid][immersed][power-law]") {
+  // Shear-dependent viscosity (n = 0.5, local splitting): the immersed treatment keeps the
+  // momentum CG and uses the box projection. The transients differ by the immersed slip
+  // O(dt^2 dp/dt) on the solid faces (solid_mask.hpp); the steady states of the same masked
+  // discretisation agree to the solvers' tolerances. Slot of the walls test (32 of 48 cells) with
+  // a cylinder (radius 4 h) across it, so that the projection has work to do; flow-rate
+  // controlled. (With the constant splitting the same comparison converges slowly: 8e-3 of u at
+  // t = 1, 1.1e-5 at t = 15; not checked here.)
+  const double width = 1.0, mean = 1.0, n_idx = 0.5;
+  const Index nx = 16, ny = 48;
+  const double h = 1.5 * width / ny, y0 = 8 * h;
+  const MacGrid grid({nx, ny, 1}, Vec3(nx * h, 1.5 * width, h));
+  BoxBoundary bc;
+  bc.set_axis(1, NoSlipWall{});
+  const Vec3 c(0.5 * nx * h, y0 + 0.5 * width, 0.0);
+  const SolidMask mask(
+      grid, unite(complement(slab_distance(Vec3(0, y0 + 0.5 * width, 0), Vec3(0, 1, 0), width)),
+                  [c, h](const Vec3& x) { return std::hypot(x[0] - c[0], x[1] - c[1]) - 4.0 * h; }));
+  auto run = [&](SolidTreatment treatment, int steps) {
+    FlowParams p;
+    p.density = 1.0;
+    p.solid_treatment = treatment;
+    p.viscous_splitting = ViscousSplitting::local;
+    IncompressibleFlow flow(grid, bc, rheology::PowerLaw({1.0, n_idx, 1e-3}), p, mask);
+    flow.set_drive(FlowRateControl{0, mean});
+    for (int s = 0; s < steps; ++s) flow.step(0.005);  // Courant ~0.4 past the cylinder
+    CHECK(flow.relative_divergence() <= 1e-12);
+    return std::make_pair(flow.velocity(0), flow.driving_pressure_gradient()[0]);
+  };
+  double d = 0.0;
+  const auto [u_exact, g_exact] = run(SolidTreatment::exact, 3000);
+  const auto [u_imm, g_imm] = run(SolidTreatment::immersed, 3000);
+  for (Index j = 0; j < ny; ++j)
+    for (Index i = 0; i < nx; ++i) d = std::max(d, std::abs(u_imm(i, j, 0) - u_exact(i, j, 0)));
+  INFO("max |u_immersed - u_exact| (steady) " << d << "; G " << g_exact << " / " << g_imm);
+  CHECK(d <= 1e-8);
+  CHECK_THAT(g_imm, Catch::Matchers::WithinRel(g_exact, 1e-8));
+}

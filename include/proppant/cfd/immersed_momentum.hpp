@@ -62,21 +62,30 @@ struct BoxPacking {
   }
 };
 
-/// z = M^{-1} r on the fluid faces of component c (zero elsewhere): one box FFT solve.
+/// z = M^{-1} r for vectors packed over the CG unknowns of component c (`unknowns`, linear
+/// face indices): one box FFT solve, the unknowns scattered into the solver's layout (zero on
+/// every other face) through a field-shaped scratch.
 struct BoxHelmholtzPreconditioner {
   BoxPacking pack;
+  const std::vector<Index>* unknowns;
+  Field3<double>* scratch;
   double shift;  ///< beta eta [m^2]
 
   void apply_inverse(const VecX& r, VecX& z) const {
     const FaceLayout& L = *pack.layout;
     const int c = pack.component;
+    const std::vector<Index>& idx = *unknowns;
+    Field3<double>& s = *scratch;
+    const Index n = static_cast<Index>(idx.size());
+    for (Index k = 0; k < n; ++k) s[idx[static_cast<std::size_t>(k)]] = r[k];
     double* buf = pack.solver->data();
-    pack.each([&](Index pk, Index q) { buf[pk] = L.flag(c, q) == FaceFlag::active ? r[q] : 0.0; });
+    pack.each([&](Index pk, Index q) { buf[pk] = L.flag(c, q) == FaceFlag::active ? s[q] : 0.0; });
     pack.solver->solve_shifted(shift);
-    z.setZero(r.size());
     pack.each([&](Index pk, Index q) {
-      if (L.flag(c, q) == FaceFlag::active) z[q] = buf[pk];
+      if (L.flag(c, q) == FaceFlag::active) s[q] = buf[pk];
     });
+    z.resize(n);
+    for (Index k = 0; k < n; ++k) z[k] = s[idx[static_cast<std::size_t>(k)]];
   }
 };
 
@@ -128,12 +137,14 @@ int solve_immersed_momentum(MomentumSolver& momentum, FftPoissonSolver& box, con
     const CgParams& whole = momentum.cg_params();
     const double target = whole.relative_tolerance * std::sqrt(bb);
     if (std::sqrt(rr) > target) {
-      const Index n = L.storage_size();
-      VecX b = VecX::Zero(n), d = VecX::Zero(n);
-      L.for_active(c, [&](Index q) { b[q] = residual[q]; });
-      const HelmholtzOperator<Viscosity> op{&L, &ghosts, &visc, &momentum.free(c), &momentum.cg_work(),
-                                            c,  beta,    t};
-      const detail::BoxHelmholtzPreconditioner pre{pack, beta * eta};
+      const std::vector<Index>& idx = momentum.unknowns(c);
+      const Index n = static_cast<Index>(idx.size());
+      VecX b(n), d = VecX::Zero(n);
+      for (Index k = 0; k < n; ++k) b[k] = residual[idx[static_cast<std::size_t>(k)]];
+      Field3<double>& work = momentum.cg_work();
+      work.fill(0.0);  // the operator's scratch: zero off the unknowns
+      const HelmholtzOperator<Viscosity> op{&L, &ghosts, &visc, &idx, &work, c, beta, t};
+      const detail::BoxHelmholtzPreconditioner pre{pack, &idx, &dn, beta * eta};  // dn is free now
       const CgParams cg{std::min(0.5, target / std::sqrt(rr)), whole.max_iterations};
       const CgResult res = conjugate_gradient(op, b, d, cg, pre);
       if (!res.converged) {
@@ -142,7 +153,7 @@ int solve_immersed_momentum(MomentumSolver& momentum, FftPoissonSolver& box, con
             << " at t = " << t << " s";
         require_converged(who.str(), res, cg);
       }
-      L.for_active(c, [&](Index q) { x[q] += d[q]; });
+      for (Index k = 0; k < n; ++k) x[idx[static_cast<std::size_t>(k)]] += d[k];
       iterations = res.iterations;
     }
   }
