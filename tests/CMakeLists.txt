@@ -28,6 +28,10 @@ foreach(_dir IN LISTS _layer_dirs)
     PROPPANT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   catch_discover_tests(test_${_layer} TEST_PREFIX "${_layer}: "
                        WORKING_DIRECTORY ${PROPPANT_TEST_OUTPUT_DIR})
+  # A layer's extra test targets (drivers run by ctest in new processes, ...).
+  if(EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
 endforeach()
 
 # Every public header compiles on its own: one generated translation unit per header.
@@ -50,6 +54,9 @@ if(_static)
   target_link_libraries(proppant_static_checks PRIVATE proppant::proppant proppant_warnings)
 endif()
 
+# Compile-fail tests of the solver's role checks (tests/compile_fail/CMakeLists.txt).
+add_subdirectory(compile_fail)
+
 # The package as a user meets it: install, then build consumers against it.
 set(_prefix ${CMAKE_BINARY_DIR}/package-prefix)
 add_test(NAME package:install
@@ -66,6 +73,10 @@ add_test(NAME package:add_subdirectory
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package/add_subdirectory
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/build_and_run.cmake)
+
+# Test names: a ';' splits a test in ctest's discovery (tests/check_test_names.cmake).
+add_test(NAME lint:test-names
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
 
 # Formatting: every C++ file matches the root .clang-format (where clang-format is installed).
 find_program(PROPPANT_CLANG_FORMAT NAMES clang-format clang-format-14)
