@@ -9,5 +9,6 @@
 #include "proppant/cfd/inflow_profiles.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
+#include "proppant/cfd/prescribed_velocity.hpp"
 #include "proppant/cfd/solid_mask.hpp"
 #include "proppant/cfd/turbulence.hpp"

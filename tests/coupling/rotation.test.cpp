@@ -74,8 +74,11 @@ TEST_CASE("The fictitious domain imposes omega x r only with rotation, without i
   // no hydrodynamic torque at all (the dissertation's simplification, seed 2.18): it misses the
   // whole -8 pi mu a^3 omega.
   CHECK(without == 0.0);
-  // WithRotation: the literal imposition leaks like the translation (docs/coupling.md), so
-  // the torque is low: measured -0.224 at nu dt / a^2 = 0.36 (a/h = 4). Pinned, not a target.
-  CHECK(with < -0.15);
-  CHECK(with > -0.30);
+  // WithRotation, imposed inside the implicit solve (the default): measured -0.872 at
+  // nu dt / a^2 = 0.36 (a/h = 4, L/a = 6) against -1.022 of direct forcing at twice the
+  // resolution in the same cell: 15 % low, the first-order under-representation of the sphere
+  // at 8 cells per diameter (sphere_array.test.cpp measures the order). The literal after-step
+  // imposition gave -0.224 (the leak). Pinned, not a target.
+  CHECK(with < -0.80);
+  CHECK(with > -0.95);
 }

@@ -32,7 +32,8 @@ double sangani_acrivos_k(double phi) {
 // n^3 cells, mean pressure gradient G = 1, mu = rho = 1 (Stokes: Re ~ 0.01), run to t_end at
 // step dt. U is the superficial velocity (mean over all x faces); F is the scheme's force.
 template <class Scheme>
-std::pair<double, double> array_drag(Index n, double phi, double dt, double t_end) {
+std::pair<double, double> array_drag(Index n, double phi, double dt, double t_end,
+                                     typename Scheme::Params scheme = {}) {
   using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, Scheme, ArrayCell>;
   const double a = std::cbrt(3.0 * phi / (4.0 * pi));
   ArrayCell cell({Vec3(1, 1, 1),
@@ -45,6 +46,7 @@ std::pair<double, double> array_drag(Index n, double phi, double dt, double t_en
   p.dem.gravity = Vec3::Zero();
   p.dem.time_step_check = dem::TimeStepCheck::allow_unsafe;
   p.lubrication.enabled = false;
+  p.coupling = scheme;
   dem::Material m;
   m.density = 1.0;
   Solver s(cell, rheology::Newtonian({1.0}), {m}, p);
@@ -85,14 +87,56 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "The fictitious-domain imposition leaks: its array drag falls with a longer step (measured, not a "
-    "target)",
+    "The fictitious domain imposed inside the implicit solve converges to the Zick & Homsy array drag at "
+    "first order, independent of dt",
     "[coupling][fictitious-domain][sphere-array]") {
-  // The literal scheme (impose after the flow step, project again) keeps the force balance
-  // exact but lets the flow through the sphere by about sqrt(nu dt): K = 1.07 at
-  // nu dt/a^2 = 0.21 and 2.75 at 0.021 against 4.29 (docs/coupling.md). This test pins that
-  // behaviour so a fix shows up as a failure here to be turned into the Zick & Homsy check.
-  const auto [k, f] = array_drag<coupling::FictitiousDomain<coupling::WithoutRotation>>(24, 0.125, 0.02, 1.2);
+  // Reference: Zick & Homsy (1982), Table 2, K = 4.292 at phi = 0.125 (see above). The rigid-body
+  // velocity is prescribed with the solid fraction as weight inside the flow's Crank-Nicolson
+  // solve (cfd/prescribed_velocity.hpp). The fully covered faces hold u = 0 at their centres, up
+  // to h/2 inside the sphere, so the represented sphere is smaller by O(h): a first-order error
+  // (the 1D analysis in docs/coupling.md). Measured K = 3.710 / 3.926 / 4.014 at D/h = 9.9 /
+  // 14.9 / 19.9 (-13.6 / -8.5 / -6.5 %), orders 1.14 and 0.96; the first-order Richardson
+  // extrapolation of the two finest is 4.278 (-0.3 %). Tolerances: order in [0.7, 1.4] (first
+  // order with an O(h^2) remainder), extrapolated K within 2 % (the extrapolation's own
+  // uncertainty: the order spread times the finest correction, ~0.15 x 0.26), dt 0.02 vs 0.005 at
+  // D/h = 14.9 within 0.5 % (measured 0.33 %: the steady blend is dt-independent up to
+  // 1 / (1 + nu dt d), d the stencil's diagonal), and the periodic cell's force balance
+  // F = G L^3 to 1e-4. Run time ~8 s CPU (the 32^3 run is 5 s).
+  using FD = coupling::FictitiousDomain<coupling::WithoutRotation>;
+  const double phi = 0.125, zick_homsy = 4.292;
+  const auto [k16, f16] = array_drag<FD>(16, phi, 0.02, 1.2);
+  const auto [k24, f24] = array_drag<FD>(24, phi, 0.02, 1.2);
+  const auto [k32, f32] = array_drag<FD>(32, phi, 0.02, 1.2);
+  const auto [k24s, f24s] = array_drag<FD>(24, phi, 0.005, 1.2);
+  const double e16 = zick_homsy - k16, e24 = zick_homsy - k24, e32 = zick_homsy - k32;
+  const double order_a = std::log(e16 / e24) / std::log(1.5);
+  const double order_b = std::log(e24 / e32) / std::log(4.0 / 3.0);
+  const double k_extrapolated = k32 + (k32 - k24) * 3.0;  // h32 / (h24 - h32) = 3
+  INFO("K = " << k16 << " / " << k24 << " / " << k32 << " at n = 16 / 24 / 32 (dt 0.02), " << k24s
+              << " at n = 24, dt 0.005; orders " << order_a << ", " << order_b << "; extrapolated "
+              << k_extrapolated << "; Zick & Homsy " << zick_homsy);
+  CHECK(e16 > e24);
+  CHECK(e24 > e32);
+  CHECK(order_a >= 0.7);
+  CHECK(order_a <= 1.4);
+  CHECK(order_b >= 0.7);
+  CHECK(order_b <= 1.4);
+  CHECK_THAT(k_extrapolated, WithinRel(zick_homsy, 0.02));
+  CHECK_THAT(k24s, WithinRel(k24, 0.005));
+  for (const double f : {f16, f24, f32, f24s}) CHECK_THAT(f, WithinRel(1.0, 1e-4));
+}
+
+TEST_CASE(
+    "The fictitious domain imposed after the step leaks: its array drag is a quarter of Zick & Homsy's "
+    "(measured, kept for comparison)",
+    "[coupling][fictitious-domain][sphere-array]") {
+  // Imposition::after_step (impose after the flow step, project again) keeps the force balance
+  // but lets the flow through the sphere by about sqrt(nu dt): K = 1.07 at nu dt/a^2 = 0.21
+  // against 4.29 (docs/coupling.md). Pinned so that the default's gain stays visible.
+  coupling::FictitiousDomainParams fp;
+  fp.imposition = coupling::Imposition::after_step;
+  const auto [k, f] =
+      array_drag<coupling::FictitiousDomain<coupling::WithoutRotation>>(24, 0.125, 0.02, 1.2, fp);
   INFO("K = " << k);
   CHECK(k < 0.5 * 4.292);
   CHECK_THAT(f, WithinRel(1.0, 2e-3));

@@ -37,7 +37,8 @@ TEST_CASE("Fuzz: invalid FlowParams are rejected, naming the parameter", "[fuzz]
       .positive("momentum_tolerance", &FlowParams::momentum_tolerance)
       .positive("momentum_max_iterations", &FlowParams::momentum_max_iterations)
       .positive("pressure_tolerance", &FlowParams::pressure_tolerance)
-      .positive("pressure_max_iterations", &FlowParams::pressure_max_iterations);
+      .positive("pressure_max_iterations", &FlowParams::pressure_max_iterations)
+      .positive("immersed_viscous_limit", &FlowParams::immersed_viscous_limit);
   fuzz.run([](const FlowParams& p) {
     (void)IncompressibleFlow(small_grid(), slot_box(), rheology::Newtonian{}, p);
   });

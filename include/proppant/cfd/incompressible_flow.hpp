@@ -51,6 +51,7 @@
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
+#include "proppant/cfd/prescribed_velocity.hpp"
 #include "proppant/cfd/projection.hpp"
 #include "proppant/cfd/solid_mask.hpp"
 #include "proppant/cfd/solid_state.hpp"
@@ -185,6 +186,14 @@ class IncompressibleFlow {
   /// The driving gradient -d<p>/dx [Pa/m] applied in the last step (controller output).
   const Vec3& driving_pressure_gradient() const { return drive_.gradient(); }
 
+  /// Prescribe velocities on faces with sub-cell weights, imposed inside the Crank-Nicolson solve
+  /// of every following step until replaced or cleared (prescribed_velocity.hpp); set it after
+  /// any set_solid_mask. prescribed_impulse(c)[e]: the momentum rho V r [kg m/s] that entry e of
+  /// component c gave the fluid in the last step's momentum solve.
+  void set_prescribed_velocity(const PrescribedVelocity& pv) { prescribed_.set(layout_, pv); }
+  void clear_prescribed_velocity() { prescribed_.clear(); }
+  const std::vector<double>& prescribed_impulse(int c) const { return prescribed_.impulse(c); }
+
   /// Set velocity from a function u(x) [m/s] evaluated at face centres; solid faces stay 0.
   template <class F>
   void set_velocity(F&& f) {
@@ -272,7 +281,8 @@ class IncompressibleFlow {
       // R(u^n)
       const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.explicit_part(c);
       // The immersed solid treatment reuses R(u^n) for its residual (immersed_momentum.hpp).
-      FftPoissonSolver* box = immersed_box_solver(c);
+      const bool prescribed = prescribed_.any(c);
+      FftPoissonSolver* box = prescribed ? nullptr : immersed_box_solver(c);
       Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
       layout_.for_active(c, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
@@ -283,7 +293,12 @@ class IncompressibleFlow {
         if (dn_keep) (*dn_keep)[q] = dn;
       });
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
-      if (box) {
+      if (prescribed) {
+        const double rho_v = rho * layout_.h(0) * layout_.h(1) * layout_.h(2);
+        report_.momentum_iterations +=
+            prescribed_.solve(layout_, gh, viscosity_, c, rhs, theta * dt / rho, t_new, momentum_.cg_params(),
+                              rho_v, momentum_.cg_work(), u_[c]);
+      } else if (box) {
         const double eta = viscosity_.implicit_eta();
         const double nu_dt = eta * dt / (rho * layout_.h_min() * layout_.h_min());
         report_.momentum_iterations += solve_immersed_momentum(
@@ -501,6 +516,7 @@ class IncompressibleFlow {
   VelocityField u_, force_, expl_old_, expl_new_;
   Field3<double> p_, rhs_, immersed_work_;
   SolidState solid_;
+  PrescribedSolve prescribed_;
   std::array<bool, 3> dormant_{};
   double time_ = 0.0;
   long steps_ = 0;

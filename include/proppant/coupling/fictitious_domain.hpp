@@ -7,30 +7,35 @@
 /// One fluid step (the DEM has already moved the particles to t^{n+1} with the held force):
 ///   (i)   cover:  solid fraction f of every MAC control volume from the sphere-cell overlap
 ///                 (coupling/solid_fraction.hpp; (2.16) with a fractional xi);
-///   (ii)  flow:   one step of the flow as if there were no particles (AB2/CN predictor and
-///                 projection, cfd/incompressible_flow.hpp);
-///   (iii) impose: u_c <- (1 - f) u_c + f u_rigid,c on every covered face, u_rigid = v_p
-///                 (WithoutRotation, (2.18)) or v_p + omega_p x r (WithRotation, (2.12));
-///   (iv)  force:  by momentum exchange. The imposition applies to the fluid the force
-///                 F_imp = rho_f sum f (u_rigid - u) V / dt; the fluid inside the particle
-///                 (the "fictitious domain") carries the momentum P_in = rho_f sum f u V, so
-///                 the force of the outer fluid on the particle is
+///   (ii)  flow and impose (default, Imposition::in_solve): one step of the flow with the
+///                 rigid-body velocity u_rigid = v_p (WithoutRotation, (2.18)) or
+///                 v_p + omega_p x r (WithRotation, (2.12)) prescribed on every covered face
+///                 with weight f INSIDE the implicit momentum solve
+///                 (cfd/prescribed_velocity.hpp: (I - beta D + f/(1-f)) u = rhs + f/(1-f) u_rigid,
+///                 whose solution is the blend u = (1 - f) u_fluid + f u_rigid), then the
+///                 projection. The engine returns the momentum each covered face received,
+///                 rho V ((I - beta D) u - rhs) = rho f (u_rigid - u_fluid) V: F_imp dt.
+///                 Imposition::after_step is the literal order kept for comparison: a flow step
+///                 as if there were no particles, then u_c <- (1 - f) u_c + f u_rigid,c on the
+///                 covered faces, F_imp = rho_f sum f (u_rigid - u) V / dt, and a second
+///                 projection (flow.project(dt, false)), repeated constraint_iterations times;
+///   (iv)  force:  by momentum exchange. The fluid inside the particle (the "fictitious
+///                 domain") carries the momentum P_in = rho_f sum f u V, so the force of the
+///                 outer fluid on the particle is
 ///                   F_h = -F_imp + (P_in^{n+1} - P_in^n) / dt,
 ///                 T_h the same with arm x (...) (Kempe & Froehlich 2012, J. Comput. Phys.
 ///                 231:3663, eq. 16-17, whose inner-fluid term keeps density ratios near 1
-///                 stable). Inside the covered cells the predictor had made
-///                 rho (u* - u^n)/dt = -grad p + div tau - rho div(u u), so this is (2.15)-(2.17)
-///                 integrated over the covered volume with the divergence of the true stress
-///                 (any rheology) and the advective flux, without evaluating nu lap u literally:
-///                 hence needs_constant_viscosity = false. WithoutRotation sends no torque;
-///   (v)   project: a second projection restores div u = 0 (flow.project(dt, false)).
+///                 stable). Inside the covered cells the momentum equation holds with the
+///                 imposition's force, so this is (2.15)-(2.17) integrated over the covered volume
+///                 with the divergence of the true stress (any rheology) and the advective flux,
+///                 without evaluating nu lap u literally: hence needs_constant_viscosity = false.
+///                 WithoutRotation sends no torque.
 /// Buoyancy -rho_f V_p g and lubrication are added by the solver (the fluid equation carries
 /// no gravity: p is the dynamic pressure).
 ///
-/// Measured limitation (docs/coupling.md): step (v) bends the imposed velocity back, so the
-/// rigid-body constraint leaks by about sqrt(nu dt) and the drag depends on dt at fixed grid.
-/// Removing it needs the imposition inside the flow's solves (the cfd-solid hook, issue 9);
-/// until it is on main this scheme imposes through the public velocity fields.
+/// Measured (docs/coupling.md): the after_step order leaks by about sqrt(nu dt) (array drag
+/// K = 1.07 against Zick & Homsy's 4.29 at nu dt/a^2 = 0.21); in_solve removes the leak (the
+/// steady state holds the blend exactly, whatever dt).
 /// Units: SI.
 
 #include <algorithm>
@@ -40,6 +45,7 @@
 #include <utility>
 #include <vector>
 
+#include "proppant/cfd/prescribed_velocity.hpp"
 #include "proppant/core/types.hpp"
 #include "proppant/coupling/rotation.hpp"
 #include "proppant/coupling/solid_fraction.hpp"
@@ -48,12 +54,17 @@
 
 namespace proppant::coupling {
 
+/// Where the rigid-body velocity is imposed (see the file comment).
+enum class Imposition { in_solve, after_step };
+
 struct FictitiousDomainParams {
   SolidFractionParams fraction{};  ///< overlap computation
-  /// Imposition-projection passes per step, [1, 1000]: 1 is the literal scheme (impose, project
-  /// once); more passes alternate the two constraints. They do not stop the leak (the flow
-  /// step's diffusion into the particle remains): array drag K 1.07 / 1.67 / 1.89 with 1 / 4 /
-  /// 16 passes at nu dt/a^2 = 0.21 (docs/coupling.md).
+  /// in_solve (default): inside the flow's implicit momentum solve; after_step: the literal
+  /// impose-after-the-step order (leaks; kept to measure the difference).
+  Imposition imposition = Imposition::in_solve;
+  /// after_step only: imposition-projection passes per step, [1, 1000]. They do not stop the
+  /// leak: array drag K 1.07 / 1.67 / 1.89 with 1 / 4 / 16 passes at nu dt/a^2 = 0.21
+  /// (docs/coupling.md).
   int constraint_iterations = 1;
 };
 
@@ -97,13 +108,17 @@ struct FictitiousDomain final {
           first_ang_[i] += e.arm.cross(Vec3::Unit(c) * in);
         }
     }
-    flow.step(dt);  // (ii)
     f_imp_.assign(n, Vec3::Zero());
     t_imp_.assign(n, Vec3::Zero());
-    for (int pass = 0; pass < params_.constraint_iterations; ++pass) {
-      for (std::size_t i = 0; i < n; ++i)
-        impose(flow, p, i, rho, vol);  // (iii), and the momentum it exchanges
-      flow.project(dt, false);         // (v)
+    if (params_.imposition == Imposition::in_solve) {
+      step_imposed_in_solve(flow, p, dt);  // (ii)-(iii)
+    } else {
+      flow.step(dt);  // (ii)
+      for (int pass = 0; pass < params_.constraint_iterations; ++pass) {
+        for (std::size_t i = 0; i < n; ++i)
+          impose(flow, p, i, rho, vol);  // (iii), and the momentum it exchanges
+        flow.project(dt, false);
+      }
     }
     std::vector<std::pair<std::uint64_t, Vec3>> inner_now;
     inner_now.reserve(n);
@@ -158,6 +173,36 @@ struct FictitiousDomain final {
   }
 
  private:
+  static double rigid_velocity(const dem::ParticleSet& p, std::size_t i, int c, const Vec3& arm) {
+    const Vec3 w = Rotation::rotates ? p.angular_velocity[i] : Vec3::Zero();
+    return p.velocity[i][c] + w.cross(arm)[c];
+  }
+
+  // One flow step with every covered face prescribed inside the momentum solve; the impulses
+  // the engine reports are the momentum each face's imposition gave the fluid.
+  template <class Flow>
+  void step_imposed_in_solve(Flow& flow, const dem::ParticleSet& p, double dt) {
+    prescribed_.clear();
+    const std::size_t n = covers_.size();
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        for (const auto& e : covers_[i].at[static_cast<std::size_t>(c)])
+          prescribed_.add(c, e.q, std::clamp(e.fraction, 1e-300, 1.0), rigid_velocity(p, i, c, e.arm));
+    flow.set_prescribed_velocity(prescribed_);
+    flow.step(dt);
+    for (int c = 0; c < 3; ++c) {
+      const std::vector<double>& imp = flow.prescribed_impulse(c);
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (const auto& e : covers_[i].at[static_cast<std::size_t>(c)]) {
+          const double dm = imp[k++];
+          f_imp_[i][c] += dm;
+          t_imp_[i] += e.arm.cross(Vec3::Unit(c) * dm);
+        }
+    }
+    flow.clear_prescribed_velocity();
+  }
+
   template <class Flow>
   void impose(Flow& flow, const dem::ParticleSet& p, std::size_t i, double rho, double vol) {
     const Vec3 v = p.velocity[i];
@@ -201,6 +246,7 @@ struct FictitiousDomain final {
   }
 
   Params params_;
+  cfd::PrescribedVelocity prescribed_;
   std::optional<SolidFraction> fraction_;
   std::vector<SphereCover> covers_;
   std::vector<std::uint64_t> inner_id_;
