@@ -36,12 +36,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <variant>
 
+#include "proppant/cfd/advection.hpp"
 #include "proppant/cfd/boundary_conditions.hpp"
+#include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -50,6 +55,7 @@
 #include "proppant/cfd/immersed_momentum.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
+#include "proppant/cfd/parallel_loops.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/prescribed_velocity.hpp"
 #include "proppant/cfd/projection.hpp"
@@ -61,6 +67,7 @@
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
 #include "proppant/core/memory.hpp"
+#include "proppant/io/checkpoint.hpp"
 #include "proppant/rheology/concepts.hpp"
 
 namespace proppant::cfd {
@@ -91,6 +98,11 @@ struct FlowParams {
   /// Check the residual of every direct (FFT) Crank-Nicolson solve (a debugging aid; costs one
   /// operator application per component and step).
   bool verify_direct_solves = false;
+  /// Threads of one run: OpenMP on the element-wise stencil loops (advection, predictor,
+  /// projection; parallel_loops.hpp) and FFTW's threads on the FFT solves, [1, 256]. Needs a
+  /// build with OpenMP (CMake PROPPANT_OPENMP, or -fopenmp and FFTW's OpenMP library); results
+  /// equal the serial run's to round-off (the loops bitwise, FFTW's threaded transforms to round-off).
+  int threads = 1;
 };
 
 /// Diagnostics of the last step.
@@ -108,8 +120,10 @@ struct NoForcing {
   void operator()(Flow&, double) const {}
 };
 
-/// The flow engine, composed from a rheology and a turbulence policy.
-template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence>
+/// The flow engine, composed from a rheology, a turbulence and an advection policy
+/// (advection.hpp: CentralAdvection, or TvdAdvection<> for high cell Reynolds numbers).
+template <rheology::Rheology Fluid, TurbulenceModel Turbulence = NoTurbulence,
+          AdvectionScheme Advection = CentralAdvection>
 class IncompressibleFlow {
   using Viscosity = ViscosityField<Fluid, Turbulence>;
   static constexpr bool constant_viscosity_ = Viscosity::constant;
@@ -143,6 +157,8 @@ class IncompressibleFlow {
     ghosts().velocity_all(u_, 0.0);
     solid_.init(layout_);
     require_balanced_boundary_flux();
+    set_fft_threads(1);
+    projection_.set_threads(params_.threads);
   }
 
   // ---- access -------------------------------------------------------------------------------
@@ -265,8 +281,7 @@ class IncompressibleFlow {
     const double w_old = has_old_ ? -0.5 * r : 0.0;
     // All explicit terms from u^n before any component is overwritten by its predictor.
     for (int c = 0; c < 3; ++c)
-      if (!dormant_[c])
-        layout_.for_active(c, [&](Index q) { expl_new_[c][q] = -stencil::advection(layout_, u_, c, q); });
+      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c], params_.threads);
     Field3<double>& rhs = rhs_;
     for (int c = 0; c < 3; ++c) {
       if (dormant_[c]) continue;  // stays exactly at rest (w of a 2D run)
@@ -284,7 +299,7 @@ class IncompressibleFlow {
       const bool prescribed = prescribed_.any(c);
       FftPoissonSolver* box = prescribed ? nullptr : immersed_box_solver(c);
       Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
-      layout_.for_active(c, [&](Index q) {
+      parallel_active(layout_, c, params_.threads, [&](Index q) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
         const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
@@ -314,6 +329,7 @@ class IncompressibleFlow {
       gh.predict_open_faces(c, u_[c], p_, dt / params_.density / layout_.h(c));
     }
     std::swap(expl_old_, expl_new_);
+    dt_before_ = has_old_ ? dt_old_ : 0.0;
     dt_old_ = dt;
     has_old_ = true;
   }
@@ -373,9 +389,58 @@ class IncompressibleFlow {
     return v;
   }
 
+  /// Pressure at cell (i, j, k) at time() [Pa]: p^{n+1/2} extrapolated linearly in time with the
+  /// last increment, p^{n+1/2} + dt_n / (dt_n + dt_{n-1}) (p^{n+1/2} - p^{n-1/2}); after one step
+  /// only p^{1/2}.
+  double cell_pressure(Index i, Index j, Index k) const {
+    return pressure_at_linear(layout_.linear(i, j, k));
+  }
+  /// The same at a linear cell index (ghost cells included: their ghost rule applies).
+  double pressure_at_linear(Index q) const {
+    if (steps_ < 2) return p_[q];
+    return p_[q] + dt_old_ / (dt_old_ + dt_before_) * projection_.pressure_increment()[q];
+  }
+
+  /// The viscous force density (div tau)_c on the c-face q [N/m^3], tau = eta (grad u + grad u^T),
+  /// with the discrete operators of the momentum equation and the viscosity of the last step
+  /// (a constant viscosity: eta L u_c, the transposed part of a solenoidal field being zero).
+  double viscous_force_density(int c, Index q) const {
+    if constexpr (constant_viscosity_) {
+      return stencil::diffusion(layout_, viscosity_.eta_const(), c, u_[c], q);
+    } else {
+      return stencil::diffusion(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), c, u_[c], q) +
+             stencil::transposed_stress(layout_, viscosity_.cell_field(), viscosity_.edge_fields(), u_, c, q);
+    }
+  }
+
   /// Viscosity at cell centres [Pa s] (constant for Newtonian fluids).
   double cell_viscosity(Index i, Index j, Index k) const {
     return viscosity_.at_cell(layout_.linear(i, j, k));
+  }
+
+  // ---- checkpoint (detail/flow_checkpoint.hpp) ----------------------------------------------
+  static std::string checkpoint_kind() {
+    return "proppant::cfd::IncompressibleFlow<" + std::string(Fluid::name()) + ", " +
+           std::string(Turbulence::name()) + ", " + std::string(Advection::name()) + ">";
+  }
+  /// Hash of the configuration (grid, face conditions, FlowParams, fluid) a checkpoint must have
+  /// been written with.
+  std::uint64_t configuration_digest() const { return detail::FlowCheckpoint::digest(*this); }
+  /// Append the whole flow state to a checkpoint section (the coupled solver concatenates engines).
+  void save(io::BinaryOut& out) const { detail::FlowCheckpoint::save(*this, out); }
+  /// Replace the whole flow state by what save() wrote (same configuration): the next step is
+  /// bitwise the step the saved run would have taken.
+  void load(io::BinaryIn& in) { detail::FlowCheckpoint::load(*this, in); }
+  /// Write the state to `file` (section "flow"; written to file.tmp and renamed into place).
+  void save(const std::filesystem::path& file) const {
+    io::CheckpointWriter w(file, checkpoint_kind(), configuration_digest());
+    w.section("flow", [&](io::BinaryOut& s) { save(s); });
+    w.commit();
+  }
+  /// Resume from `file`.
+  void load(const std::filesystem::path& file) {
+    io::CheckpointReader r(file, checkpoint_kind(), configuration_digest());
+    r.section("flow", [&](io::BinaryIn& s) { load(s); });
   }
 
  private:
@@ -413,8 +478,15 @@ class IncompressibleFlow {
     require_positive("IncompressibleFlow", "immersed_viscous_limit", p.immersed_viscous_limit);
     require_in_range("IncompressibleFlow", "momentum_max_iterations", p.momentum_max_iterations, 1, 1e9);
     require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
+    require_in_range("IncompressibleFlow", "threads", p.threads, 1, 256);
+    if (p.threads > 1 && !openmp_available())
+      throw_invalid("IncompressibleFlow", "threads", p.threads,
+                    "{1} (this build has no OpenMP: build with -fopenmp)");
+    set_fft_threads(p.threads);  // for the plans the members below make; reset after construction
     return p;
   }
+
+  friend struct detail::FlowCheckpoint;
 
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
 
@@ -520,7 +592,8 @@ class IncompressibleFlow {
   std::array<bool, 3> dormant_{};
   double time_ = 0.0;
   long steps_ = 0;
-  double dt_old_ = 0.0;
+  double dt_old_ = 0.0;     // the last step dt_n
+  double dt_before_ = 0.0;  // the step before it, dt_{n-1}
   bool has_old_ = false;
   StepReport report_;
 };

@@ -196,17 +196,27 @@ class PrescribedSolve {
     }
     for (Index k = 0; k < n; ++k) x[idx_[static_cast<std::size_t>(k)]] = x_[k];
     ghosts.velocity(c, x, t, false);
-    // Impulses: r = (I - beta D) x - rhs on each merged face, shared among its entries.
+    // Impulses: r = (I - beta D) x - rhs on each merged face, shared among its entries. The
+    // residual the solve leaves on the free rows (solver tolerance) is momentum the fluid got too:
+    // it is shared in proportion to the weights, so that the fluid's momentum change equals the
+    // impulses exactly (the momentum balance of a coupling).
     std::vector<double> r(m.face.size());
+    double r_free = 0.0, w_all = 0.0;
     for (std::size_t s = 0; s < m.face.size(); ++s) {
       const Index q = m.face[s];
       r[s] = x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
+      kappa_full_[static_cast<std::size_t>(q)] = -2.0;  // marks a prescribed face
+      w_all += m.weight[s];
     }
+    L.for_active(c, [&](Index q) {
+      if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
+        r_free += x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
+    });
     const auto& slot = entry_slot_[c];
     for (std::size_t e = 0; e < slot.size(); ++e) {
       if (slot[e] < 0) continue;
       const auto s = static_cast<std::size_t>(slot[e]);
-      impulse_[c][e] = rho_volume * r[s] * entry_weight_[c][e] / sum_weight_[c][s];
+      impulse_[c][e] = rho_volume * (r[s] / sum_weight_[c][s] + r_free / w_all) * entry_weight_[c][e];
     }
     return res.iterations;
   }
