@@ -7,6 +7,7 @@
 #include "proppant/coupling.hpp"
 #include "proppant/ddm.hpp"
 #include "proppant/dem.hpp"
+#include "proppant/fracture.hpp"
 #include "proppant/geometry.hpp"
 #include "proppant/io.hpp"
 #include "proppant/rheology.hpp"
