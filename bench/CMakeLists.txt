@@ -10,3 +10,4 @@ foreach(_src IN LISTS _benches)
     target_link_libraries(bench_${_name} PRIVATE proppant_openmp)  # FlowParams::threads
   endif()
 endforeach()
+add_subdirectory(peers)

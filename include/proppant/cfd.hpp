@@ -11,6 +11,7 @@
 #include "proppant/cfd/inflow_profiles.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/periodic_drive.hpp"
+#include "proppant/cfd/prescribed_velocity.hpp"
 #include "proppant/cfd/solid_mask.hpp"
 #include "proppant/cfd/turbulence.hpp"
 #include "proppant/cfd/turbulence/channel.hpp"

@@ -38,6 +38,7 @@ TEST_CASE("Fuzz: invalid FlowParams are rejected, naming the parameter", "[fuzz]
       .positive("momentum_max_iterations", &FlowParams::momentum_max_iterations)
       .positive("pressure_tolerance", &FlowParams::pressure_tolerance)
       .positive("pressure_max_iterations", &FlowParams::pressure_max_iterations)
+      .positive("immersed_viscous_limit", &FlowParams::immersed_viscous_limit)
       .in_range("threads", &FlowParams::threads, 1, 256);
   fuzz.run([](const FlowParams& p) {
     (void)IncompressibleFlow(small_grid(), slot_box(), rheology::Newtonian{}, p);

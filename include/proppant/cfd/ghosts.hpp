@@ -65,6 +65,12 @@ class GhostFiller {
   /// The grid and the box-face conditions (read by transported turbulence closures).
   const MacGrid& grid() const { return grid_; }
   const BoxBoundary& boundary() const { return bc_; }
+  /// Whether a face prescribes a velocity that may vary in time (Inflow).
+  bool has_inflow() const {
+    for (int f = 0; f < 6; ++f)
+      if (std::holds_alternative<Inflow>(bc_[static_cast<Face>(f)])) return true;
+    return false;
+  }
 
   /// Periodic wrap of a face or cell field along axis a: index -1 <- n-1, n <- 0, n+1 <- 1.
   void wrap(Field3<double>& fld, int a) const {

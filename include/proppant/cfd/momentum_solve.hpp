@@ -70,24 +70,41 @@ class MomentumSolver {
  public:
   MomentumSolver() = default;
 
-  /// \param direct build the FFT solvers where the layout allows them (the caller decides
-  ///        whether the viscosity is constant and the box unmasked)
+  /// \param direct build the FFT solvers where the box faces allow them (the caller decides
+  ///        whether the implicit viscosity is constant); a masked layout is solved by CG, and the
+  ///        FFT solvers of the box then serve the immersed solid treatment
+  ///        (immersed_momentum.hpp) and survive a mask change (relayout)
   MomentumSolver(const MacGrid& grid, const FaceLayout& L, bool direct, FftPlanning planning, CgParams cg)
       : cg_(cg) {
     if (direct)
       for (int c = 0; c < 3; ++c) make_helmholtz_solver(L, c, planning);
+    for (int c = 0; c < 3; ++c)
+      if (helmholtz_[c] && bc_work_.storage_size() == 0) bc_work_ = grid.make_field();
+    cg_work_ = grid.make_field();
+    relayout(L);
+  }
+
+  /// Follow a change of the solid mask (FaceLayout::set_mask): the CG unknowns are re-listed;
+  /// FFT plans are kept.
+  void relayout(const FaceLayout& L) {
+    masked_ = L.masked();
+    cg_work_.fill(0.0);
     for (int c = 0; c < 3; ++c) {
-      if (helmholtz_[c]) {
-        if (bc_work_.storage_size() == 0) bc_work_ = grid.make_field();
-        continue;
-      }
-      if (cg_work_.storage_size() == 0) cg_work_ = grid.make_field();
+      unknowns_[c].clear();
+      if (direct(c)) continue;
       L.for_active(c, [&](Index q) { unknowns_[c].push_back(q); });
     }
   }
 
-  /// Whether component c is solved by FFT.
-  bool direct(int c) const { return helmholtz_[c].has_value(); }
+  /// Whether component c is solved by FFT (an FFT solver exists and the layout is unmasked).
+  bool direct(int c) const { return helmholtz_[c].has_value() && !masked_; }
+  /// The FFT solver of the box for component c, or nullptr (outflow normal faces, variable
+  /// implicit viscosity, direct solves switched off).
+  FftPoissonSolver* box_solver(int c) { return helmholtz_[c] ? &*helmholtz_[c] : nullptr; }
+  /// The CG unknowns of component c (linear face indices, for_active order) and the work field
+  /// (zero except on those unknowns, boundary faces and ghosts: HelmholtzOperator's scratch).
+  const std::vector<Index>& unknowns(int c) const { return unknowns_[c]; }
+  Field3<double>& cg_work() { return cg_work_; }
   const CgParams& cg_params() const { return cg_; }
 
   /// Direct solve of (I - beta D_c) x = rhs for a constant viscosity eta; x gets the solution
@@ -159,6 +176,11 @@ class MomentumSolver {
     Field3<double>& work = cg_work_;
     work.fill(0.0);
     ghosts.velocity(c, work, t, false);
+    // A moving solid's faces carry its velocity (held in x): boundary data too.
+    if (L.masked())
+      L.for_faces(c, true, [&](Index, Index, Index, Index q) {
+        if (L.solid_face(c, q)) work[q] = x[q];
+      });
     b_.resize(n);
     x_.resize(n);
     diag_.resize(n);
@@ -213,7 +235,8 @@ class MomentumSolver {
   CgParams cg_;
   std::array<std::optional<FftPoissonSolver>, 3> helmholtz_;
   std::array<std::vector<Index>, 3> unknowns_;  // CG components only: the fluid unknowns
-  Field3<double> bc_work_;                      // direct solves: boundary values only
+  bool masked_ = false;
+  Field3<double> bc_work_;  // direct solves: boundary values only
   Field3<double> cg_work_;  // iterative solves: boundary values, then the operator's scratch
   VecX b_, x_, diag_;
 };

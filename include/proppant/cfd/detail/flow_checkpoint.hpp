@@ -83,7 +83,8 @@ struct FlowCheckpoint {
     b << p.density << p.cfl << p.cfl_limit << p.max_time_step << p.momentum_tolerance
       << p.momentum_max_iterations << p.pressure_tolerance << p.pressure_max_iterations
       << static_cast<int>(p.planning) << static_cast<int>(p.direct_momentum_solve)
-      << static_cast<int>(p.viscous_splitting) << static_cast<int>(p.verify_direct_solves);
+      << static_cast<int>(p.viscous_splitting) << static_cast<int>(p.verify_direct_solves)
+      << static_cast<int>(p.solid_treatment) << p.immersed_viscous_limit;
     for (double rate : {0.0, 1e-3, 1.0, 1e2, 1e4}) b << f.viscosity_.fluid().viscosity(rate);
     return io::detail::fnv1a(b.bytes());
   }
