@@ -170,7 +170,7 @@ TEST_CASE("A sphere moving through a periodic box has the drag of the fixed sphe
   }
 }
 
-TEST_CASE("A mask replaced between steps keeps the flow state; a later static mask gives the same flow",
+TEST_CASE("A mask replaced between steps keeps the flow state, a later static mask gives the same flow",
           "[cfd][solid][mask-update]") {
   const Index n = 16;
   const MacGrid grid({n, n, n}, Vec3(1.0, 1.0, 1.0));
