@@ -46,11 +46,13 @@
 
 #include "proppant/cfd/advection.hpp"
 #include "proppant/cfd/boundary_conditions.hpp"
+#include "proppant/cfd/detail/boundary_flux_check.hpp"
 #include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
 #include "proppant/cfd/flow_monitor.hpp"
+#include "proppant/cfd/flow_params.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/immersed_momentum.hpp"
 #include "proppant/cfd/mac_grid.hpp"
@@ -71,54 +73,6 @@
 #include "proppant/rheology/concepts.hpp"
 
 namespace proppant::cfd {
-
-/// Runtime parameters of the flow engine.
-struct FlowParams {
-  double density = 1000.0;  ///< rho [kg/m^3], > 0 (water)
-  double cfl = 0.5;         ///< target Courant number of the adaptive step, (0, cfl_limit]
-  double cfl_limit = 1.0;   ///< monitor: a step above this Courant number is unstable
-  double max_time_step = std::numeric_limits<double>::infinity();  ///< upper bound on dt [s]
-  double momentum_tolerance = 1e-12;             ///< relative residual of the Crank-Nicolson solves
-  int momentum_max_iterations = 5000;            ///< iteration cap of the Crank-Nicolson solves
-  double pressure_tolerance = 1e-13;             ///< relative residual of the masked pressure solve
-  int pressure_max_iterations = 2000;            ///< iteration cap of the masked pressure solve
-  FftPlanning planning = FftPlanning::estimate;  ///< FFTW planning effort
-  /// Solve the Crank-Nicolson systems with the direct FFT solver where the conditions allow it
-  /// (constant viscosity, no mask, no outflow face normal to the component); CG otherwise.
-  bool direct_momentum_solve = true;
-  /// How a solid mask is solved (solid_mask.hpp): exact masked Krylov solves, or the immersed
-  /// treatment with the box FFT solvers (about the cost of an unmasked step).
-  SolidTreatment solid_treatment = SolidTreatment::exact;
-  /// Immersed treatment: largest viscous number eta dt / (rho h_min^2) of the one-FFT-solve
-  /// momentum increment; above it, FFT-preconditioned CG (immersed_momentum.hpp), (0, inf).
-  double immersed_viscous_limit = 0.5;
-  /// Implicit/explicit split of a shear-dependent viscosity (viscosity_field.hpp): local (2 D,
-  /// conjugate gradients, any contrast) or constant (2 max(eta) L, FFT; mild contrasts only).
-  ViscousSplitting viscous_splitting = ViscousSplitting::local;
-  /// Check the residual of every direct (FFT) Crank-Nicolson solve (a debugging aid; costs one
-  /// operator application per component and step).
-  bool verify_direct_solves = false;
-  /// Threads of one run: OpenMP on the element-wise stencil loops (advection, predictor,
-  /// projection; parallel_loops.hpp) and FFTW's threads on the FFT solves, [1, 256]. Needs a
-  /// build with OpenMP (CMake PROPPANT_OPENMP, or -fopenmp and FFTW's OpenMP library); results
-  /// equal the serial run's to round-off (the loops bitwise, FFTW's threaded transforms to round-off).
-  int threads = 1;
-};
-
-/// Diagnostics of the last step.
-struct StepReport {
-  double time_step = 0.0;       ///< dt [s]
-  double courant = 0.0;         ///< max sum_a |u_a| dt / h_a [-]
-  int momentum_iterations = 0;  ///< CG iterations, summed over components
-  int pressure_iterations = 0;  ///< 0 for the direct FFT solve
-  double solid_slip = 0.0;      ///< immersed treatment: max |u - u_solid| on solid faces after the step [m/s]
-};
-
-/// A forcing that does nothing (step(dt) without a hook).
-struct NoForcing {
-  template <class Flow>
-  void operator()(Flow&, double) const {}
-};
 
 /// The flow engine, composed from a rheology, a turbulence and an advection policy
 /// (advection.hpp: CentralAdvection, or TvdAdvection<> for high cell Reynolds numbers).
@@ -471,20 +425,7 @@ class IncompressibleFlow {
     return bc;
   }
   static Params validated(const Params& p) {
-    require_positive("IncompressibleFlow", "density", p.density);
-    require_positive("IncompressibleFlow", "cfl_limit", p.cfl_limit);
-    require_in_range("IncompressibleFlow", "cfl", p.cfl, 0.0, p.cfl_limit, Bound::open);
-    if (!(p.max_time_step > 0.0))
-      throw_invalid("IncompressibleFlow", "max_time_step", p.max_time_step, "(0, inf]");
-    require_positive("IncompressibleFlow", "momentum_tolerance", p.momentum_tolerance);
-    require_positive("IncompressibleFlow", "pressure_tolerance", p.pressure_tolerance);
-    require_positive("IncompressibleFlow", "immersed_viscous_limit", p.immersed_viscous_limit);
-    require_in_range("IncompressibleFlow", "momentum_max_iterations", p.momentum_max_iterations, 1, 1e9);
-    require_in_range("IncompressibleFlow", "pressure_max_iterations", p.pressure_max_iterations, 1, 1e9);
-    require_in_range("IncompressibleFlow", "threads", p.threads, 1, 256);
-    if (p.threads > 1 && !openmp_available())
-      throw_invalid("IncompressibleFlow", "threads", p.threads,
-                    "{1} (this build has no OpenMP: build with -fopenmp)");
+    validate(p);
     set_fft_threads(p.threads);  // for the plans the members below make; reset after construction
     return p;
   }
@@ -509,49 +450,7 @@ class IncompressibleFlow {
     gh.velocity_all(u_, time_, false);
   }
 
-  // Without an open face the projection is a pure-Neumann problem that can only remove a
-  // solenoidal part: a net boundary inflow would be dropped silently. Refuse it (boundary values
-  // at t = 0; a time-dependent Inflow must keep its flux balanced itself).
-  void require_balanced_boundary_flux() const {
-    for (int a = 0; a < 3; ++a)
-      for (int s = 0; s < 2; ++s)
-        if (layout_.open(a, s)) return;
-    std::array<double, 6> flux{};  // inflow through each face [m^3/s]
-    double total = 0.0, scale = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      if (layout_.periodic(a)) continue;
-      const int b = (a + 1) % 3, d = (a + 2) % 3;
-      const double area = layout_.h(b) * layout_.h(d);
-      for (int s = 0; s < 2; ++s) {
-        double q_face = 0.0;
-        for (Index jb = 0; jb < layout_.n(b); ++jb)
-          for (Index jd = 0; jd < layout_.n(d); ++jd) {
-            std::array<Index, 3> idx{};
-            idx[b] = jb;
-            idx[d] = jd;
-            idx[a] = s == 0 ? 0 : layout_.n(a) - 1;
-            const Index cell = layout_.linear(idx[0], idx[1], idx[2]);
-            if (layout_.is_solid(cell)) continue;  // a face closed by the solid carries nothing
-            const Index q = s == 0 ? cell : cell + layout_.stride(a);
-            q_face += u_[a][q] * area;
-          }
-        flux[static_cast<std::size_t>(2 * a + s)] = s == 0 ? q_face : -q_face;
-        total += flux[static_cast<std::size_t>(2 * a + s)];
-        scale += std::abs(q_face);
-      }
-    }
-    if (std::abs(total) <= 1e-10 * scale) return;
-    std::ostringstream os;
-    os << "IncompressibleFlow: the boundary fluxes do not balance and no face is open (Outflow or "
-          "ConstantPressure): net inflow "
-       << total << " m^3/s (inflow per face:";
-    for (int f = 0; f < 6; ++f)
-      if (!layout_.periodic(f / 2))
-        os << " " << face_name(static_cast<Face>(f)) << " " << flux[static_cast<std::size_t>(f)];
-    os << " m^3/s); the projection would drop it. Balance the inflow, leak and wall velocities, or "
-          "open a face";
-    throw InvalidParameter(os.str());
-  }
+  void require_balanced_boundary_flux() const { detail::require_balanced_boundary_flux(layout_, u_); }
 
   // The first adaptive step of a shear-dependent fluid needs eta from the initial field.
   void prime_viscosity() {
