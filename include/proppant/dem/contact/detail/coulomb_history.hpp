@@ -41,26 +41,14 @@ inline void tangential_force_with_history(CoulombLimit limit_kind, L nx, L ny, L
   f1 = s1 - gt * ty;
   f2 = s2 - gt * tz;
   const L limit = friction * lane_abs(normal_force);
-  if (limit_kind == CoulombLimit::liggghts) {
-    const L spring2 = s0 * s0 + s1 * s1 + s2 * s2;
-    const auto slide = spring2 > limit * limit;
-    if (lane_any(slide)) {
-      const L ratio = limit / lane_sqrt(spring2);
-      const L c0 = s0 * ratio, c1 = s1 * ratio, c2 = s2 * ratio;
-      h0 = lane_select(slide, (-c0) / kt, h0);
-      h1 = lane_select(slide, (-c1) / kt, h1);
-      h2 = lane_select(slide, (-c2) / kt, h2);
-      f0 = lane_select(slide, c0, f0);
-      f1 = lane_select(slide, c1, f1);
-      f2 = lane_select(slide, c2, f2);
-    }
-    return;
-  }
-  const L trial2 = f0 * f0 + f1 * f1 + f2 * f2;
+  // The capped vector: the spring alone (LIGGGHTS) or spring plus damper (LAMMPS' criterion).
+  const bool spring_only = limit_kind == CoulombLimit::liggghts;
+  const L t0 = spring_only ? s0 : f0, t1 = spring_only ? s1 : f1, t2 = spring_only ? s2 : f2;
+  const L trial2 = t0 * t0 + t1 * t1 + t2 * t2;
   const auto slide = trial2 > limit * limit;
   if (lane_any(slide)) {
     const L ratio = limit / lane_sqrt(trial2);
-    const L c0 = f0 * ratio, c1 = f1 * ratio, c2 = f2 * ratio;
+    const L c0 = t0 * ratio, c1 = t1 * ratio, c2 = t2 * ratio;
     h0 = lane_select(slide, (-c0) / kt, h0);
     h1 = lane_select(slide, (-c1) / kt, h1);
     h2 = lane_select(slide, (-c2) / kt, h2);
