@@ -53,9 +53,9 @@ int table_5_1(const Options& o) {
   if (o.all) {
     for (double r : {15.0, 25.0})
       for (const char* st : {"stokes", "liu"})
-        for (const char* sl : {"none", "h"}) cases.push_back({r, st, sl});
+        for (const char* sl : {"none", "h"}) cases.push_back({r, st, sl, o.n});
   } else {
-    cases.push_back({o.rate_bpm, o.settling, o.slip});
+    cases.push_back({o.rate_bpm, o.settling, o.slip, o.n});
   }
   std::vector<std::pair<examples10::TableCase, examples10::TableResult>> rows;
   double cpu = 0;
@@ -174,7 +174,9 @@ int main(int argc, char** argv) {
     args.choice("--case", o.case_name, {"radial-m", "radial-k", "pkn", "radial-mt", "table-5-1"},
                 "which case to run")
         .integer("--n", o.n,
-                 "cells per side of the mesh (odd; pkn: cells across the mesh height, default 17)", 11, 401)
+                 "cells per side of the mesh (odd; pkn: cells across the mesh height, default 17; table-5-1: "
+                 "cells across the mesh height, (n-1)/2 across the pay zone, default 21)",
+                 11, 401)
         .real("--end-time", o.end_time, "simulated time to stop at [s]", 1e-3, 1e9)
         .choice("--front", o.front, {"default", "explicit", "implicit"},
                 "front advance (default: explicit, as PyFrac's benchmark)")
@@ -206,7 +208,12 @@ int main(int argc, char** argv) {
                                   o.quiet, o.front,           o.tip};
       return o.case_name == "pkn" ? examples10::run_pkn(g) : examples10::run_radial_mt(g);
     }
-    if (o.case_name == "table-5-1") return table_5_1(o);
+    if (o.case_name == "table-5-1") {
+      if (!n_given) o.n = 21;
+      if (o.n % 2 == 0)
+        throw examples::UsageError("option --n: " + std::to_string(o.n) + " must be odd and >= 11");
+      return table_5_1(o);
+    }
     return radial(o);
   });
 }

@@ -7,14 +7,17 @@
 // Figure 5.2 ("a large barrier stress contrast"): 20 MPa in the pay zone, 27 MPa (+7 MPa, about
 // 1000 psi) above and below; the pumping schedule of Figure 5.2: the shipped typical 40/70
 // slickwater schedule (schedule_40_70_slickwater.csv, 55 min), at the case's rate.
-// Mesh: 6.1 m cells (10 across the pay zone, 5.5 on each side in the barriers), extended along x
-// as the fracture lengthens; the run starts from the radial M solution at R = 20 m and stops at
-// the end of pumping (the dissertation's figures are "at the end of pumping").
+// Mesh: --n cells across the mesh height (default 21: 6.1 m cells, 10 across the pay zone, 5.5 on
+// each side in the barriers), extended along x as the fracture lengthens; the run starts from the
+// radial M solution at R = max(20 m, 3 cells) and stops at the end of pumping (the dissertation's
+// figures are "at the end of pumping"). The propped length is the farthest column whose propped
+// width m / c_max, averaged over the pay-zone height, reaches a tenth of a grain diameter.
 // Writes, per case, summary.csv (rate_bpm,settling,slip,fracture_length,propped_length,efficiency),
 // propped_width.csv (x,propped_width_height_avg), proppant_map.csv (x,z,width,concentration,
 // pack_width) and the PNG map (plot.py).
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -32,7 +35,13 @@ namespace examples10 {
 struct TableCase {
   double rate_bpm = 25;
   std::string settling = "liu", slip = "h";
+  int nz = 21;  ///< cells across the mesh height (odd): (nz - 1)/2 across the pay zone
 };
+
+/// Propped width averaged over the pay-zone height that counts as propped: a tenth of a grain
+/// diameter (docs/studies.md: the end of the proppant bank; an areal concentration of
+/// 0.1 d c_max rho_p = 0.048 kg/m^2 of sand).
+inline constexpr double propped_threshold_grains = 0.1;
 
 struct TableResult {
   double fracture_length = 0, propped_length = 0, efficiency = 0, height = 0, cpu = 0, balance = 0;
@@ -71,11 +80,14 @@ TableResult run_table_case(const TableCase& tc, const std::filesystem::path& out
   ctl.step.front = FrontAdvance::explicit_front;
   ctl.step.asymptote = TipAsymptote::universal;
   ctl.extend_length = true;
-  const int nz = 21;
-  const double hz = h / 10.0;
+  if (const char* e = std::getenv("NF_RADIUS")) ctl.step.ehl.near_field_radius = std::atoi(e);
+  if (const char* e = std::getenv("ILU_DROP")) ctl.step.ehl.ilu_drop_tolerance = std::atof(e);
+  const int nz = tc.nz;
+  const double hz = 2.0 * h / (nz - 1);
   const Mesh mesh = Mesh::centred(nz, nz, 0.5 * hz * nz, 0.5 * hz * nz);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 20.0));
+  PlanarFracture sim(
+      solid, fluid, inj, ctl,
+      radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, std::max(20.0, 3.0 * hz)));
   TransportParams tp;
   tp.particle.particle_diameter = 3e-4;
   tp.particle.particle_density = 2650;
@@ -90,6 +102,18 @@ TableResult run_table_case(const TableCase& tc, const std::filesystem::path& out
   TableResult r;
   coupled.advance_to(t_start + schedule.end_time(), [&](const auto& c) {
     r.balance = std::max(r.balance, std::abs(c.proppant_balance_error()));
+    if (std::getenv("PROPPANT_TRACE")) {
+      static RunStatistics prev{};
+      const RunStatistics& st = c.fracture().statistics();
+      const FractureState& fs = c.fracture().state();
+      std::cerr << "TRACE step " << st.steps << " t " << fs.time - t_start << " dt " << fs.last_dt << " nx "
+                << fs.mesh.nx() << " crack " << fs.crack().size() << " tip " << fs.footprint.tip.size()
+                << " ehl " << st.ehl_iterations - prev.ehl_iterations << " lin "
+                << st.linear_iterations - prev.linear_iterations << " fail "
+                << st.failed_attempts - prev.failed_attempts << " L " << front_extent(fs).half_length << " H "
+                << front_extent(fs).height << "\n";
+      prev = st;
+    }
     if (!quiet && c.fracture().statistics().steps % 25 == 0)
       std::cerr << "  t = " << c.fracture().state().time - t_start
                 << " s, L = " << front_extent(c.fracture().state()).half_length << " m\n";
@@ -102,14 +126,15 @@ TableResult run_table_case(const TableCase& tc, const std::filesystem::path& out
   r.fracture_length = e.half_length;
   r.height = e.height;
   r.propped_length =
-      propped_length(g, m, tp.max_concentration, tp.particle.particle_diameter, -s.mesh.x_min());
+      propped_length(g, m, tp.max_concentration, propped_threshold_grains * tp.particle.particle_diameter,
+                     -s.mesh.x_min(), h);
   r.efficiency = s.volume() / s.injected_volume;
   r.steps = sim.statistics().steps;
   std::filesystem::create_directories(out);
   {
     write_summary(out / "summary.csv", {{tc, r}});
     io::CsvWriter pw(out / "propped_width.csv", {"x", "propped_width_height_avg"});
-    const VecX avg = height_averaged_propped_width(g, m, tp.max_concentration);
+    const VecX avg = height_averaged_propped_width(g, m, tp.max_concentration, h);
     for (Index i = 0; i < g.nx; ++i) pw.row({s.mesh.x(s.mesh.index(i, 0)), avg[i]});
     io::CsvWriter map(out / "proppant_map.csv", {"x", "z", "width", "concentration", "pack_width"});
     const VecX c = transport.concentration(as_span(s.w));

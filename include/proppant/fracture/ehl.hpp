@@ -80,10 +80,13 @@ struct EhlProblem {
   const VecX* source = nullptr;              ///< injection rate per mesh cell [m^3/s]
   const VecX* leak = nullptr;                ///< leak-off volume of the step per mesh cell [m^3]
   const VecX* density = nullptr;             ///< slurry density per mesh cell (nullptr: no gravity) [kg/m^3]
+  const VecX* consistency_ratio = nullptr;   ///< slurry consistency k(c)/k_f per mesh cell (nullptr: 1)
   const VecX* width_change_guess = nullptr;  ///< starting dw per mesh cell (nullptr: zero) [m]
   const VecX* contact_width = nullptr;       ///< per cell width a closing cell is held at (nullptr: none) [m]
   const VecX* w_max = nullptr;               ///< per cell largest width so far (cells never that wide
                                              ///< are held at it instead) [m]
+  const std::vector<Index>* closed_guess = nullptr;  ///< cells held in the last step (warm start of
+                                                     ///< the active set; nullptr: none)
 };
 
 /// What the EHL solve produced.
@@ -195,6 +198,11 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
     rho.resize(n);
     for (Index k = 0; k < n; ++k) rho[k] = (*pb.density)[res.cells[static_cast<std::size_t>(k)]];
   }
+  VecX ratio;
+  if (pb.consistency_ratio) {
+    ratio.resize(n);
+    for (Index k = 0; k < n; ++k) ratio[k] = (*pb.consistency_ratio)[res.cells[static_cast<std::size_t>(k)]];
+  }
   // w~ and P~ (file comment).
   VecX wbase = VecX::Zero(mesh.size()), Cw;
   for (Index k = 0; k < nc; ++k)
@@ -241,7 +249,7 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
   VecX wl, pl, inflow, b(n);
   auto G = [&](const VecX& xv, VecX& gx) -> bool {
     local_state(xv, wl, pl);
-    K = lub.edge_conductivities(mesh, edges, wl, pl, rho);
+    K = lub.edge_conductivities(mesh, edges, wl, pl, rho, ratio);
     A = lub.matrix(mesh, edges, K, n);
     lub.net_inflow(mesh, edges, K, Pt, rho, inflow);
     for (Index k = 0; k < n; ++k) b[k] = pb.dt * inflow[k] + loads[k];
@@ -372,13 +380,34 @@ inline EhlResult solve_ehl_fixed(const Mesh& mesh, const Elasticity& el, const L
 /// closing is held at that width, its pressure becoming an unknown, and the step is solved again
 /// until no new cell closes (PyFrac's active-set loop in solve_width_pressure; a cell that never
 /// reached the contact width is held at its largest width). Volume is conserved in every round.
+/// With `closed_guess` (the last step's held cells) the active set starts from it, and a held cell
+/// is released (once per solve) when its fluid pressure exceeds the pressure elasticity gives at
+/// its held width, (C w)_i + sigma_i (no contact traction left); on the Table 5.1 case this cut the
+/// Picard iterations of a step from 30-320 to 5-50 (the cold start first solved the cells that
+/// stay closed as open ones, and their sub-contact widths stalled the Picard loop).
 inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrication& lub,
                            const EhlProblem& pb, const EhlControls& ctl = {}) {
   if (!pb.contact_width) return detail::solve_ehl_fixed(mesh, el, lub, pb, ctl);
   std::vector<Index> closed;
-  std::vector<char> is_closed(static_cast<std::size_t>(mesh.size()), 0);
+  std::vector<char> is_closed(static_cast<std::size_t>(mesh.size()), 0),
+      released(static_cast<std::size_t>(mesh.size()), 0);
+  // Warm start: the cells held in the last step that are still channel cells start held (a cold
+  // start would solve them open first, and their closing widths cost most of the Picard iterations
+  // of the first round); each is released once if its fluid pressure exceeds the pressure
+  // elasticity needs to hold it open at its width (no contact traction).
+  if (pb.closed_guess) {
+    std::vector<char> in_channel(static_cast<std::size_t>(mesh.size()), 0);
+    for (Index c : pb.channel) in_channel[static_cast<std::size_t>(c)] = 1;
+    for (Index c : *pb.closed_guess)
+      if (c >= 0 && c < mesh.size() && in_channel[static_cast<std::size_t>(c)] &&
+          !is_closed[static_cast<std::size_t>(c)]) {
+        is_closed[static_cast<std::size_t>(c)] = 1;
+        closed.push_back(c);
+      }
+  }
   EhlResult res;
   int lin = 0, its = 0;
+  VecX Cw_all;
   for (int round = 1; round <= 50; ++round) {
     EhlProblem q = pb;
     q.channel.clear();
@@ -402,6 +431,20 @@ inline EhlResult solve_ehl(const Mesh& mesh, const Elasticity& el, const Lubrica
     res.contact_rounds = round;
     if (!res.converged) return res;
     bool added = false;
+    if (pb.closed_guess && !closed.empty()) {  // release (once) held cells without contact traction
+      el.apply(res.w, Cw_all);
+      std::vector<Index> keep;
+      for (Index c : closed) {
+        if (!released[static_cast<std::size_t>(c)] && res.p[c] > Cw_all[c] + (*pb.sigma)[c]) {
+          released[static_cast<std::size_t>(c)] = 1;
+          is_closed[static_cast<std::size_t>(c)] = 0;
+          added = true;
+        } else {
+          keep.push_back(c);
+        }
+      }
+      closed.swap(keep);
+    }
     for (Index c : q.channel) {
       const double wc = (*pb.contact_width)[c];
       if (res.w[c] < wc && res.w[c] <= (*pb.w_old)[c]) {

@@ -79,9 +79,11 @@ class Lubrication {
   }
 
   /// Edge conductivities for widths w and pressures p on the local cells (p is used only for n != 1).
-  /// rho: per local cell slurry density for the gravity term (empty: none).
+  /// rho: per local cell slurry density for the gravity term (empty: none). ratio: per local cell
+  /// slurry consistency relative to the fluid's, k(c)/k_f (empty: 1); an edge takes the mean r_e
+  /// of its two cells and K_e = (w_e^(2n+1) / (M' r_e))^(1/n) |grad p|^(1/n - 1).
   std::vector<double> edge_conductivities(const Mesh& mesh, const CrackEdges& e, const VecX& w, const VecX& p,
-                                          const VecX& rho) const {
+                                          const VecX& rho, const VecX& ratio = VecX()) const {
     std::vector<double> K(static_cast<std::size_t>(e.size()));
     const double hx = mesh.hx(), hz = mesh.hz();
     for (Index k = 0; k < e.size(); ++k) {
@@ -97,6 +99,10 @@ class Lubrication {
         grad = std::hypot(gn, gt);
       }
       K[static_cast<std::size_t>(k)] = conductivity(we, grad);
+      if (ratio.size() > 0) {
+        const double re = 0.5 * (ratio[i] + ratio[j]);
+        K[static_cast<std::size_t>(k)] /= n_ == 1.0 ? re : std::pow(re, 1.0 / n_);
+      }
     }
     return K;
   }

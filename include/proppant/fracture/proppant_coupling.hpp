@@ -9,8 +9,10 @@
 ///     (cell copy for a mesh extension, the volume-exact 1, 1/2, 1/4 weights for a doubling);
 ///  4. one transport step with the converged EHL edge fluxes, W^n, W^{n+1} and the injection
 ///     cells' slurry rate and inlet concentration c_in over the step.
-/// The slurry viscosity and density are the fluid's here (the transport's rheology policy is not
-/// fed back into the lubrication: see docs/fracture.md, limits). Proppant volume is tallied across
+/// Before each step the slurry is fed back into the lubrication (SlurryFeedback): per cell the
+/// consistency k(c)/k_f of a rheology policy (default KeckSlurry on the fluid: Keck's relative
+/// viscosity), capped by a packed cell's Kozeny-Carman conductivity W^2/(12 K_pack), and, when the
+/// simulator has gravity, the slurry density (5.8). Proppant volume is tallied across
 /// re-meshings: admitted = stored + lost to re-meshing (the doubling's stray volume, reported).
 /// Units: SI.
 
@@ -20,6 +22,8 @@
 #include <vector>
 
 #include "proppant/fracture/lubrication.hpp"
+#include "proppant/fracture/proppant/pack.hpp"
+#include "proppant/fracture/proppant/slurry_rheology.hpp"
 #include "proppant/fracture/proppant/transport.hpp"
 #include "proppant/fracture/remesh.hpp"
 #include "proppant/fracture/simulator.hpp"
@@ -68,12 +72,52 @@ inline VecX map_to_mesh(const Mesh& a, const Mesh& b, const VecX& v) {
   return detail::coarsen(a, b, v, true);
 }
 
+/// What of the slurry is fed back into the lubrication before each step.
+struct SlurryFeedback {
+  /// k(c, W) / k_f per cell from its concentration c and width W (empty: the fluid's everywhere).
+  std::function<double(double c, double w)> consistency_ratio;
+  bool density = true;  ///< slurry density (5.8) in the gravity term (when the simulator has gravity)
+};
+
+/// Feedback of a rheology policy (concept SlurryRheology): k(c)/k_f below the packing limit,
+/// capped by the pack's conductivity ratio W^2 / (12 K_pack) (pack.hpp: Kozeny-Carman, so a
+/// packed cell conducts as a porous medium instead of a diverging suspension), the pack's own
+/// ratio at c >= c_max. The lubrication keeps one flow index: the policy's n(c) must be the fluid's.
+template <SlurryRheology Rheology>
+SlurryFeedback slurry_feedback(const Rheology& rheology, const Fluid& fluid, const TransportParams& tp) {
+  for (double c : {0.0, 0.25 * tp.max_concentration, 0.5 * tp.max_concentration})
+    if (std::abs(rheology.flow_index(c) - fluid.flow_index) > 1e-12 * fluid.flow_index)
+      throw InvalidParameter("slurry_feedback: the rheology's flow index " +
+                             proppant::detail::format_value(rheology.flow_index(c)) +
+                             " at c = " + proppant::detail::format_value(c) + " differs from the fluid's " +
+                             proppant::detail::format_value(fluid.flow_index) +
+                             " (the lubrication takes one flow index; valid: equal)");
+  if (!(fluid.consistency > 0))
+    throw InvalidParameter("slurry_feedback: the fluid's consistency " +
+                           proppant::detail::format_value(fluid.consistency) +
+                           " must be > 0 (viscous fluid)");
+  const double kf = fluid.consistency, cmax = tp.max_concentration;
+  const double Kp = pack_permeability(tp.particle.particle_diameter, cmax);
+  SlurryFeedback fb;
+  fb.consistency_ratio = [rheology, kf, cmax, Kp](double c, double w) {
+    const double pack = std::max(1.0, w * w / (12.0 * Kp));
+    if (c >= cmax * (1.0 - 1e-9)) return pack;
+    return std::min(rheology.consistency(std::max(c, 0.0)) / kf, pack);
+  };
+  return fb;
+}
+
 /// PlanarFracture plus ProppantTransport<...>, stepped together.
 template <class Transport>
 class ProppantFracture {
  public:
+  /// The default feedback: KeckSlurry on the fluid (none for an inviscid fluid).
   ProppantFracture(PlanarFracture& sim, Transport& transport, InletConcentration inlet)
-      : sim_(sim), transport_(transport), inlet_(std::move(inlet)) {
+      : ProppantFracture(sim, transport, std::move(inlet), default_feedback(sim, transport)) {}
+
+  ProppantFracture(PlanarFracture& sim, Transport& transport, InletConcentration inlet,
+                   SlurryFeedback feedback)
+      : sim_(sim), transport_(transport), inlet_(std::move(inlet)), feedback_(std::move(feedback)) {
     const Mesh& m = sim_.state().mesh;
     if (transport_.grid().nx != m.nx() || transport_.grid().nz != m.nz())
       throw InvalidParameter("ProppantFracture: the transport grid (" + std::to_string(transport_.grid().nx) +
@@ -87,6 +131,7 @@ class ProppantFracture {
     const Mesh m0 = s.mesh;
     const VecX w0 = s.w;
     s.min_width = transport_.minimum_width();
+    feed_back(s);
     const double t0 = s.time;
     sim_.step(t_stop);
     const FractureState& s1 = sim_.state();
@@ -125,6 +170,7 @@ class ProppantFracture {
 
   const PlanarFracture& fracture() const { return sim_; }
   const Transport& transport() const { return transport_; }
+  const SlurryFeedback& feedback() const { return feedback_; }
   const ProppantTally& tally() const { return tally_; }
   /// admitted - stored - re-meshing change, relative to admitted (0 to rounding).
   double proppant_balance_error() const {
@@ -137,9 +183,38 @@ class ProppantFracture {
     return a.nx() == b.nx() && a.nz() == b.nz() && a.hx() == b.hx() && a.hz() == b.hz() &&
            a.x_min() == b.x_min() && a.z_min() == b.z_min();
   }
+  static SlurryFeedback default_feedback(const PlanarFracture& sim, const Transport& transport) {
+    if (sim.fluid().inviscid()) return SlurryFeedback{};
+    KeckSlurry::Params kp;
+    kp.fluid_consistency = sim.fluid().consistency;
+    kp.fluid_flow_index = sim.fluid().flow_index;
+    kp.law.saturation_concentration = transport.params().max_concentration;
+    return slurry_feedback(KeckSlurry(kp), sim.fluid(), transport.params());
+  }
+
+  // Slurry consistency and density of the current concentrations into the simulator.
+  void feed_back(const FractureState& s) {
+    if (!feedback_.consistency_ratio && !(feedback_.density && sim_.controls().gravity > 0)) return;
+    const VecX c = transport_.concentration(as_span(s.w));
+    if (feedback_.consistency_ratio) {
+      VecX r(c.size());
+      for (Index k = 0; k < c.size(); ++k)
+        r[k] = s.w[k] > 0 ? feedback_.consistency_ratio(c[k], s.w[k]) : 1.0;
+      sim_.set_consistency_ratio(std::move(r));
+    }
+    if (feedback_.density && sim_.controls().gravity > 0) {
+      const auto& pp = transport_.params().particle;
+      VecX rho(c.size());
+      for (Index k = 0; k < c.size(); ++k)
+        rho[k] = slurry_density(c[k], pp.fluid_density, pp.particle_density);
+      sim_.set_density(std::move(rho));
+    }
+  }
+
   PlanarFracture& sim_;
   Transport& transport_;
   InletConcentration inlet_;
+  SlurryFeedback feedback_;
   ProppantTally tally_;
   std::vector<double> qx_, qz_;
 };

@@ -93,6 +93,20 @@ class PlanarFracture {
   const std::vector<Index>& last_flux_cells() const { return last_flux_cells_; }
   /// Slurry density per cell used by the gravity term (set by the proppant coupling; empty: fluid).
   void set_density(VecX rho) { density_ = std::move(rho); }
+  /// Slurry consistency relative to the fluid's, k(c)/k_f, per cell of the current mesh (set by the
+  /// proppant coupling; empty: 1 everywhere). Values must be finite and > 0.
+  void set_consistency_ratio(VecX ratio) {
+    if (ratio.size() > 0 && ratio.size() != state_.mesh.size())
+      throw InvalidParameter("PlanarFracture::set_consistency_ratio: " + std::to_string(ratio.size()) +
+                             " values for " + std::to_string(state_.mesh.size()) + " cells");
+    for (Index c = 0; c < ratio.size(); ++c)
+      if (!(ratio[c] > 0) || !std::isfinite(ratio[c]))
+        throw InvalidParameter("PlanarFracture::set_consistency_ratio: ratio " +
+                               proppant::detail::format_value(ratio[c]) + " in cell " + std::to_string(c) +
+                               " (valid: finite, > 0)");
+    ratio_ = std::move(ratio);
+  }
+  const VecX& consistency_ratio() const { return ratio_; }
 
   /// The time step PyFrac's rule gives now, not beyond t_stop.
   double time_step(double t_stop) const {
@@ -196,6 +210,7 @@ class PlanarFracture {
     StepContext c{
         elasticity_.get(), lubrication_.get(), &solid_, &fluid_, &injection_, sigma_, sources_, nullptr};
     if (controls_.gravity > 0) c.density = &density_;
+    if (ratio_.size() == state_.mesh.size()) c.consistency_ratio = &ratio_;
     return c;
   }
 
@@ -227,9 +242,22 @@ class PlanarFracture {
       throw ConvergenceError("PlanarFracture: extending the mesh along x would exceed max_cells = " +
                              std::to_string(controls_.max_cells) +
                              " at t = " + proppant::detail::format_value(state_.time) + " s");
+    const Mesh old_mesh = state_.mesh;
     state_ = along_x ? extend_length(state_) : remesh(state_);
     ++stats_.remeshings;
-    density_.resize(0);
+    // Per-cell slurry fields for the rest of this step: each new cell takes the value of the old
+    // cell holding its centre (coarse centres are fine centres; an extension copies), else the fluid's.
+    auto carry = [&](const VecX& old, double outside) {
+      if (old.size() != old_mesh.size()) return VecX();
+      VecX v = VecX::Constant(state_.mesh.size(), outside);
+      for (Index c = 0; c < state_.mesh.size(); ++c) {
+        const Index o = old_mesh.locate(state_.mesh.x(c), state_.mesh.z(c));
+        if (o >= 0) v[c] = old[o];
+      }
+      return v;
+    };
+    density_ = carry(density_, fluid_.density);
+    ratio_ = carry(ratio_, 1.0);
     rebuild_mesh_dependents();
     if (along_x) return;  // fields copied cell by cell
     // Pressures of the coarse state from its elasticity (the static relation p = C w + sigma).
@@ -265,7 +293,7 @@ class PlanarFracture {
   FractureState state_;
   std::unique_ptr<Elasticity> elasticity_;
   std::unique_ptr<Lubrication> lubrication_;
-  VecX sigma_, density_;
+  VecX sigma_, density_, ratio_;
   std::vector<Index> sources_;
   std::vector<double> last_flux_;
   std::vector<Index> last_flux_cells_;

@@ -48,9 +48,10 @@ struct StepContext {
   const Solid* solid;
   const Fluid* fluid;
   const Injection* injection;
-  VecX sigma;                     ///< sigma_hmin per cell [Pa]
-  std::vector<Index> sources;     ///< injection cells
-  const VecX* density = nullptr;  ///< slurry density per cell for gravity (nullptr: none)
+  VecX sigma;                               ///< sigma_hmin per cell [Pa]
+  std::vector<Index> sources;               ///< injection cells
+  const VecX* density = nullptr;            ///< slurry density per cell for gravity (nullptr: none)
+  const VecX* consistency_ratio = nullptr;  ///< slurry consistency k(c)/k_f per cell (nullptr: 1)
 
   TipRegime regime() const {
     return {solid->plane_strain_modulus(), solid->scaled_toughness(), fluid->scaled_consistency(),

@@ -176,6 +176,7 @@ inline FlowResult solve_flow(const StepContext& ctx, const FractureState& s, con
   pb.source = &source;
   pb.leak = &leak;
   pb.density = ctx.density;
+  pb.consistency_ratio = ctx.consistency_ratio;
   VecX guess;
   if (s.last_dt > 0 && s.last_dw.size() == s.mesh.size()) {
     guess = s.last_dw * (dt / s.last_dt);
@@ -184,6 +185,7 @@ inline FlowResult solve_flow(const StepContext& ctx, const FractureState& s, con
   VecX contact = s.min_width.cwiseMax(ctl.contact_width);
   pb.contact_width = &contact;
   pb.w_max = &s.w_max;
+  pb.closed_guess = &s.closed;
   EhlResult r = solve_ehl(s.mesh, *ctx.elasticity, *ctx.lubrication, pb, ctl.ehl);
   out.ok = r.converged;
   out.why = r.failure;

@@ -56,6 +56,33 @@ inline VecX height_averaged_propped_width(const TransportGrid& grid, const VecX&
   return avg / (c_max * static_cast<double>(grid.nz));
 }
 
+/// Propped width per column i averaged over a given height H [m] (size nx):
+/// sum over j of (m / c_max) hz / H — independent of how far the mesh extends beyond the fracture
+/// (e.g. H = the pay-zone height). \param height [m], > 0
+inline VecX height_averaged_propped_width(const TransportGrid& grid, const VecX& proppant_width, double c_max,
+                                          double height) {
+  detail::require_pack_inputs("height_averaged_propped_width", grid, proppant_width, c_max);
+  require_positive("height_averaged_propped_width", "height", height);
+  VecX avg = VecX::Zero(grid.nx);
+  for (Index j = 0; j < grid.nz; ++j)
+    for (Index i = 0; i < grid.nx; ++i) avg[i] += proppant_width[grid.cell(i, j)];
+  return avg * (grid.hz / (c_max * height));
+}
+
+/// Propped length [m] with the propped width averaged over a given height H (see above): the
+/// largest |x_i - wellbore_x| + hx/2 of a column whose average reaches `threshold`; 0 if none.
+inline double propped_length(const TransportGrid& grid, const VecX& proppant_width, double c_max,
+                             double threshold, double wellbore_x, double height) {
+  require_positive("propped_length", "threshold", threshold);
+  require_finite("propped_length", "wellbore_x", wellbore_x);
+  const VecX avg = height_averaged_propped_width(grid, proppant_width, c_max, height);
+  double length = 0.0;
+  for (Index i = 0; i < grid.nx; ++i)
+    if (avg[i] >= threshold)
+      length = std::max(length, std::abs(grid.x_centre(i) - wellbore_x) + 0.5 * grid.hx);
+  return length;
+}
+
 /// Propped length [m]: the largest distance |x_i - wellbore_x| from the wellbore to the centre of
 /// a column whose height-averaged propped width is at least `threshold`, plus half a cell (the
 /// column's outer edge); 0 if none. \param threshold [m], > 0 (e.g. one grain diameter)
