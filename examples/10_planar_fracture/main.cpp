@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     args.choice("--case", o.case_name, {"radial-m", "radial-k", "pkn", "radial-mt", "table-5-1"},
                 "which case to run")
         .integer("--n", o.n,
-                 "cells per side of the mesh (odd; pkn: cells across the mesh height, default 17; table-5-1: "
+                 "cells per side of the mesh (odd; pkn: cells across the mesh height, default 33; table-5-1: "
                  "cells across the mesh height, (n-1)/2 across the pay zone, default 21)",
                  11, 401)
         .real("--end-time", o.end_time, "simulated time to stop at [s]", 1e-3, 1e9)

@@ -17,7 +17,6 @@
 // pack_width) and the PNG map (plot.py).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -80,8 +79,6 @@ TableResult run_table_case(const TableCase& tc, const std::filesystem::path& out
   ctl.step.front = FrontAdvance::explicit_front;
   ctl.step.asymptote = TipAsymptote::universal;
   ctl.extend_length = true;
-  if (const char* e = std::getenv("NF_RADIUS")) ctl.step.ehl.near_field_radius = std::atoi(e);
-  if (const char* e = std::getenv("ILU_DROP")) ctl.step.ehl.ilu_drop_tolerance = std::atof(e);
   const int nz = tc.nz;
   const double hz = 2.0 * h / (nz - 1);
   const Mesh mesh = Mesh::centred(nz, nz, 0.5 * hz * nz, 0.5 * hz * nz);
@@ -102,18 +99,6 @@ TableResult run_table_case(const TableCase& tc, const std::filesystem::path& out
   TableResult r;
   coupled.advance_to(t_start + schedule.end_time(), [&](const auto& c) {
     r.balance = std::max(r.balance, std::abs(c.proppant_balance_error()));
-    if (std::getenv("PROPPANT_TRACE")) {
-      static RunStatistics prev{};
-      const RunStatistics& st = c.fracture().statistics();
-      const FractureState& fs = c.fracture().state();
-      std::cerr << "TRACE step " << st.steps << " t " << fs.time - t_start << " dt " << fs.last_dt << " nx "
-                << fs.mesh.nx() << " crack " << fs.crack().size() << " tip " << fs.footprint.tip.size()
-                << " ehl " << st.ehl_iterations - prev.ehl_iterations << " lin "
-                << st.linear_iterations - prev.linear_iterations << " fail "
-                << st.failed_attempts - prev.failed_attempts << " L " << front_extent(fs).half_length << " H "
-                << front_extent(fs).height << "\n";
-      prev = st;
-    }
     if (!quiet && c.fracture().statistics().steps % 25 == 0)
       std::cerr << "  t = " << c.fracture().state().time - t_start
                 << " s, L = " << front_extent(c.fracture().state()).half_length << " m\n";

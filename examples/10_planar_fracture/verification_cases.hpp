@@ -6,7 +6,9 @@
 //              mu 1.1e-3 Pa s, Q0 1e-3 m^3/s into both wings, sigma 1 MPa for |z| < 3 m and
 //              7.5 MPa outside, h = 6 m), start from the radial M solution at R = 2 m, the mesh
 //              extended along x as the fracture lengthens; against the PKN/Nordgren solution
-//              (reference/pkn.hpp) with Q_w = Q0/2.
+//              (reference/pkn.hpp) with Q_w = Q0/2. Default mesh: 33 cells across the 10.2 m
+//              tall mesh (0.31 m cells, 19.4 across h), to 100 s: on 0.6 m cells (--n 17) the front
+//              overshoots into the barriers by 2.5 cells a side (docs/validation.md).
 //   radial-mt  leak-off dominated radial growth: PyFrac's radial M benchmark (41 x 41 on +-0.3 m,
 //              mu 1.1e-3 Pa s, Q0 1e-3 m^3/s, K_Ic 0.5, start R = 0.1 m) with C_L 5e-5 m/s^0.5
 //              (t_mm~ = (mu'^4 Q^6 / (E'^4 C'^18))^(1/7) = 3.9 s), universal tip asymptote; against
@@ -82,7 +84,7 @@ inline int run_pkn(const GrowthOptions& o) {
   ctl.step.asymptote = TipAsymptote::viscosity;
   ctl.extend_length = true;
   set_front(o, ctl);
-  const int nz = o.n > 0 ? o.n : 17;  // 10 cells across h, 3.5 cells of barrier on each side
+  const int nz = o.n > 0 ? o.n : 33;  // 19.4 cells across h, 6.7 cells of barrier on each side
   if (nz % 2 == 0 || nz < 11) throw proppant::InvalidParameter("example 10 pkn: --n must be odd and >= 11");
   const double hz = (h / 10.0) * 17.0 / nz;  // the same 10.2 m tall mesh
   const double half = 0.5 * hz * nz;
@@ -90,7 +92,7 @@ inline int run_pkn(const GrowthOptions& o) {
   PlanarFracture sim(solid, fluid, inj, ctl,
                      radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 2.0));
   const double Ep = solid.plane_strain_modulus(), Qw = 0.5 * Q0;
-  const double t_end = o.end_time > 0 ? o.end_time : 600.0;
+  const double t_end = o.end_time > 0 ? o.end_time : 100.0;
   std::filesystem::create_directories(o.out);
   double worst = 0, worst_w = 0, worst_mass = 0;
   const std::clock_t cpu0 = std::clock();

@@ -6,7 +6,7 @@
 /// Contact constraint. A cell holding proppant volume m per unit area cannot close below the pack
 /// width m / c_max: the EHL step treats w_i >= m_i / c_max as its per-cell contact constraint (the
 /// closed set with a per-cell minimum width instead of one w_c; pressure unknown there; released
-/// when p > sigma_0), which also keeps c = m/W <= c_max when the fracture narrows.
+/// when p > (C w)_i + sigma_i, ehl.hpp), which also keeps c = m/W <= c_max when the fracture narrows.
 /// Propped width. After closure the pack carries the load: w_propped = m / c_max per cell; its
 /// height average per column and the propped length (the farthest column from the wellbore whose
 /// height-averaged propped width reaches a threshold) summarise the placement (Figure 5.4).
