@@ -116,6 +116,12 @@ if pmap is not None:  # --case table-5-1 (Figures 5.3-5.6)
     plt.close(fig)
     pw = read("propped_width.csv")
     if pw is not None:
+        # A threshold-free summary beside summary.csv's propped length: the distance from the well
+        # of the proppant's centroid, sum |x| w_avg / sum w_avg (w_avg the pay-height average).
+        tot = sum(pw["propped_width_height_avg"])
+        with open(os.path.join(out, "propped_stats.csv"), "w") as f:
+            f.write("proppant_centroid_distance\n%.6g\n" % (
+                sum(abs(x) * v for x, v in zip(pw["x"], pw["propped_width_height_avg"])) / tot if tot > 0 else 0.0))
         fig, ax = plt.subplots(figsize=(6, 3.5))
         ax.plot(pw["x"], [v * 1e3 for v in pw["propped_width_height_avg"]])
         ax.set_xlabel("x [m]")

@@ -88,7 +88,7 @@ TEST_CASE("Slurry feedback: a uniform suspension grows as a fluid of the effecti
   PlanarFracture sim(solid, fluid, inj, ctl,
                      radial_start(mesh, solid, effective, inj, RadialVertex::viscosity, 0.1));
   TransportParams tp;
-  tp.particle.particle_diameter = 1e-6;
+  tp.particle.particle_diameter = 1e-9;  // no bridging even in the thinnest new tip cells
   ProppantTransport<NoSettling, NoSlip, DonorCell> transport(transport_grid(mesh), tp);
   transport.set_proppant_width(c0 * sim.state().w, transport_grid(mesh));
   ProppantFracture coupled(sim, transport, [&](double, double) { return c0; });
@@ -117,7 +117,7 @@ TEST_CASE("Slurry feedback: a uniform suspension grows as a fluid of the effecti
 // The pieces of the feedback: K_e scales as r^(-1/n) with the edge's mean consistency ratio; the
 // Keck feedback is 1 in clear fluid and is capped by the pack's Kozeny-Carman conductivity.
 TEST_CASE("Slurry feedback: edge conductivity and the pack cap", "[fracture][proppant][slurry]") {
-  const Mesh mesh = Mesh::centred(3, 1, 1.5, 0.5);
+  const Mesh mesh = Mesh::centred(3, 3, 1.5, 1.5);
   const std::vector<Index> cells{0, 1, 2};
   const CrackEdges edges(mesh, cells);
   VecX w(3), p(3), ratio(3);

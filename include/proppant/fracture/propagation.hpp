@@ -102,6 +102,9 @@ inline FlowResult trial_flow(const StepContext& ctx, const FractureState& s, con
   std::vector<Index> imposed;
   for (const FrontCell& f : tr.tips) imposed.push_back(f.cell);
   VecX iw = tr.tip_width;
+  // A tip cell holding proppant keeps at least its pack width (closure on the pack at the front).
+  for (std::size_t k = 0; k < tr.tips.size(); ++k)
+    iw[static_cast<Index>(k)] = std::max(iw[static_cast<Index>(k)], s.min_width[tr.tips[k].cell]);
   const std::vector<Index> dropped = dropped_cells(s, tr.fp.status);
   if (!dropped.empty()) {
     imposed.insert(imposed.end(), dropped.begin(), dropped.end());

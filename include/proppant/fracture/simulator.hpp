@@ -210,7 +210,15 @@ class PlanarFracture {
     StepContext c{
         elasticity_.get(), lubrication_.get(), &solid_, &fluid_, &injection_, sigma_, sources_, nullptr};
     if (controls_.gravity > 0) c.density = &density_;
-    if (ratio_.size() == state_.mesh.size()) c.consistency_ratio = &ratio_;
+    if (ratio_.size() == state_.mesh.size()) {
+      c.consistency_ratio = &ratio_;
+      // The tip asymptote (inversion and tip volumes) takes the slurry of the ribbon cells: their
+      // mean consistency ratio (a uniform suspension then grows exactly as its effective fluid).
+      double sum = 0;
+      for (Index r : state_.footprint.ribbon) sum += ratio_[r];
+      if (!state_.footprint.ribbon.empty())
+        c.tip_consistency_ratio = sum / static_cast<double>(state_.footprint.ribbon.size());
+    }
     return c;
   }
 

@@ -52,10 +52,11 @@ struct StepContext {
   std::vector<Index> sources;               ///< injection cells
   const VecX* density = nullptr;            ///< slurry density per cell for gravity (nullptr: none)
   const VecX* consistency_ratio = nullptr;  ///< slurry consistency k(c)/k_f per cell (nullptr: 1)
+  double tip_consistency_ratio = 1.0;       ///< k(c)/k_f the tip asymptote sees (ribbon-cell mean)
 
   TipRegime regime() const {
-    return {solid->plane_strain_modulus(), solid->scaled_toughness(), fluid->scaled_consistency(),
-            solid->scaled_leak_off(), fluid->flow_index};
+    return {solid->plane_strain_modulus(), solid->scaled_toughness(),
+            fluid->scaled_consistency() * tip_consistency_ratio, solid->scaled_leak_off(), fluid->flow_index};
   }
 };
 
