@@ -21,7 +21,7 @@ void BM_FractureElasticityApply(benchmark::State& state) {
     const double r = std::hypot(mesh.x(c), mesh.z(c));
     if (r < 0.4 * n) w[c] = 1e-3 * std::sqrt(1.0 - r * r / (0.16 * n * n));
   }
-  ddm::CoplanarOperator::Workspace ws;
+  ddm::CoplanarOperator::Workspace ws = el.coplanar_operator().workspace();
   el.apply(w, p, ws);  // plans and buffers
   for (auto _ : state) {
     el.apply(w, p, ws);
