@@ -12,10 +12,12 @@
 
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/mac_grid.hpp"
+#include "proppant/cfd/periodic_drive.hpp"
 #include "proppant/cfd/solid_mask.hpp"
 #include "proppant/dem/domain.hpp"
 #include "proppant/dem/insertion_region.hpp"
 #include "proppant/dem/plane_counter.hpp"
+#include "proppant/dem/seeding.hpp"
 #include "proppant/dem/simulation.hpp"
 
 namespace proppant::geometry {
@@ -37,6 +39,19 @@ concept Geometry = requires(const G& g) {
   { g.walls() } -> std::convertible_to<std::vector<dem::Wall>>;
   { g.insertion_regions() } -> std::convertible_to<std::vector<dem::InsertionParams>>;
   { g.counters() } -> std::convertible_to<std::vector<dem::PlaneCounter>>;
+};
+
+/// Optional: a geometry that drives its flow (a periodic slot's flow-rate control); the
+/// resolved solver installs drive() at construction.
+template <class G>
+concept DrivenGeometry = Geometry<G> && requires(const G& g) {
+  { g.drive() } -> std::convertible_to<cfd::PeriodicDrive>;
+};
+
+/// Optional: a geometry with an initial random seeding region (6.2.3: dem::seed_random).
+template <class G>
+concept SeededGeometry = Geometry<G> && requires(const G& g) {
+  { g.seeding() } -> std::convertible_to<dem::SeedingParams>;
 };
 
 }  // namespace proppant::geometry

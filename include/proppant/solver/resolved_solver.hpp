@@ -101,6 +101,7 @@ class ResolvedSolver<R, L, C, G> {
     for (const auto& w : walls_) dem_.add_wall(w);
     for (const auto& r : geometry_.insertion_regions()) dem_.add_insertion_region(r);
     for (const auto& c : geometry_.counters()) dem_.add_counter(c);
+    if constexpr (geometry::DrivenGeometry<G>) flow_.set_drive(geometry_.drive());
   }
 
   // ---- access -------------------------------------------------------------------------------
