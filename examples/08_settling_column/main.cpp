@@ -15,7 +15,8 @@
 //                 transient.csv (t, mean settling velocity, mean fluid w at the top face) and
 //                 run_summary.csv (Liu (5.1) and Richardson-Zaki (4.5) beside it).
 //   --case single one particle at the centre plane (or --wall-offset 1.1 radii from a wall),
-//                 released at rest at the top of the initial region (4.2.2): its terminal
+//                 released at rest at the middle of the initial region (4.2.2 used its top; a
+//                 particle 1.5d below the open top face made the run unstable at 8 cells/d): its terminal
 //                 velocity and F_t = u_Stokes / u (4.3), against Faxen's two-wall series at the
 //                 centre (the public bound of Ganatos et al.'s values, d/W <= 0.5).
 // and settling.png. force_coefficient is F_t of (4.3) from the measured velocity.
@@ -66,7 +67,7 @@ int simulate(const Options& o, const std::filesystem::path& out) {
   gp.concentration = single ? 0.0 : o.c;
   gp.viscosity = o.mu;
   gp.height_diameters = o.height;
-  gp.region_height_diameters = o.height / 3.0;  // 4.2.1: 20d of 60d
+  gp.region_height_diameters = o.height / 3.0;  // 4.2.1: 20d of 60d (ending 1d below the top)
   gp.cells_per_diameter = o.cells_per_d;
   gp.ends = o.column == "closed" ? geometry::ColumnEnds::closed : geometry::ColumnEnds::open;
   gp.inner_walls = o.inner_walls;
@@ -87,6 +88,10 @@ int simulate(const Options& o, const std::filesystem::path& out) {
   // A quarter cell per step at the unbounded terminal velocity; tau_p / 10 (the held force).
   const double h = col.grid().spacing(0), tau_p = o.rho_p * d * d / (18.0 * o.mu);
   p.flow.max_time_step = std::min(0.25 * h / u_bird, 0.1 * tau_p);
+  // Open ends: the flow engine's ConstantPressure faces went unstable at viscous numbers
+  // nu dt / h^2 of 0.72 and 0.94 (no particles; stable at 0.5: docs/studies.md), so stay at 0.4.
+  if (o.column == "open")
+    p.flow.max_time_step = std::min(p.flow.max_time_step, 0.4 * h * h * gp.fluid_density / o.mu);
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
   p.dem.gravity = col.gravity();
   Solver s(col, rheology::Newtonian({o.mu}), {m}, p);
@@ -96,7 +101,7 @@ int simulate(const Options& o, const std::filesystem::path& out) {
     dem::ParticleSpec ps;
     ps.radius = r;
     const double y = o.wall_offset > 0.0 ? o.wall_offset * r : 0.5 * col.width();
-    ps.position = Vec3(0.5 * col.lengths().x(), y, sp.hi.z() - r);
+    ps.position = Vec3(0.5 * col.lengths().x(), y, 0.5 * (sp.lo.z() + sp.hi.z()));
     s.add_particle(ps);
   } else {
     Rng rng(static_cast<std::uint64_t>(o.seed));

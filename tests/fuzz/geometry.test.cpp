@@ -64,7 +64,7 @@ TEST_CASE("Fuzz: invalid SettlingColumn parameters are rejected, naming the para
       .invalid_values("diameter_over_width", &SettlingColumnParams::diameter_over_width, {0.0, 1.0})
       .in_range("length_diameters", &SettlingColumnParams::length_diameters, 1.0, 1e4)
       .in_range("height_diameters", &SettlingColumnParams::height_diameters, 1.0, 1e4)
-      .in_range("region_height_diameters", &SettlingColumnParams::region_height_diameters, 1.0, 60.0)
+      .in_range("region_height_diameters", &SettlingColumnParams::region_height_diameters, 1.0, 59.0)
       .in_range("cells_per_diameter", &SettlingColumnParams::cells_per_diameter, 2, 64)
       .in_range("concentration", &SettlingColumnParams::concentration, 0.0, random_close_packing)
       .invalid_values("concentration", &SettlingColumnParams::concentration, {random_close_packing})

@@ -196,7 +196,7 @@ TEST_CASE("The settling column: open or closed ends, inner walls, seeding at the
   CHECK_THAT(sp.lo.x(), WithinRel(0.25 * d, 1e-12));
   CHECK_THAT(sp.hi.x() - sp.lo.x(), WithinRel(4.5 * d, 1e-12));  // 4.2.1: initial region 4.5d long
   CHECK_THAT(sp.hi.z() - sp.lo.z(), WithinRel(20 * d, 1e-12));
-  CHECK_THAT(sp.hi.z(), WithinRel(60 * d, 1e-12));
+  CHECK_THAT(sp.hi.z(), WithinRel(59 * d, 1e-12));  // one diameter below the open top face
   SettlingColumnParams p;
   p.ends = ColumnEnds::closed;
   p.inner_walls = false;
@@ -303,8 +303,8 @@ TEST_CASE("Study geometries reject invalid parameters naming the parameter", "[g
   p.leak_velocity = 1.0;  // more than all the fluid
   CHECK_THROWS_WITH(Slot(p), Contains("Slot: leak_velocity = 1 is outside [0, "));
   SettlingColumnParams c;
-  c.region_height_diameters = 61.0;
-  CHECK_THROWS_WITH(SettlingColumn(c), Contains("region_height_diameters = 61 is outside [1, 60]"));
+  c.region_height_diameters = 60.0;
+  CHECK_THROWS_WITH(SettlingColumn(c), Contains("region_height_diameters = 60 is outside [1, 59]"));
   UniformFlowParams u;
   u.cells_per_diameter = 1;
   CHECK_THROWS_WITH(UniformFlow(u), Contains("cells_per_diameter = 1 is outside [2, 64]"));

@@ -3,7 +3,9 @@
 /// `SettlingColumn`: the settling slot of the dissertation's chapter 4 (4.2.1): walls at y = 0
 /// and y = W (no slip (4.7), one DEM plane each), cyclic x of length L = 5d (4.6), height
 /// H = 60d along z with gravity along -z, particles seeded in an initial region 20d tall at
-/// the top, 4.5d long along x.
+/// the top, 4.5d long along x. The region ends one diameter below the top face: a particle
+/// touching the open top face made the coupled run unstable (Courant 1.6 at the top face within
+/// 33 steps, example 08 single at mu 0.1), as the coupling's force spreads across that face.
 ///   - ends: `open` (the dissertation's: p = 0 with zero-gradient velocity at top and bottom
 ///     (4.8), so fluid dragged down leaves at the bottom; a counter at z = 0 deletes particles
 ///     that reach it) or `closed` (no-slip walls at top and bottom, fluid and DEM: the closed
@@ -74,7 +76,7 @@ class SettlingColumn {
     lengths_.y() = width_;
     const double d = params_.particle_diameter;
     require_in_range("SettlingColumn", "region_height_diameters", params_.region_height_diameters, 1.0,
-                     lengths_.z() / d);
+                     lengths_.z() / d - 1.0);
     if (params_.inner_walls)
       require_in_range("SettlingColumn", "inner_wall_inset_diameters", params_.inner_wall_inset_diameters,
                        0.0, 0.5 * (lengths_.x() / d - 1.0));
@@ -127,14 +129,14 @@ class SettlingColumn {
     return {dem::PlaneCounter({Vec3(x0, y0, z), Vec3(x0, y1, z), Vec3(x1, y1, z), Vec3(x1, y0, z)},
                               open ? dem::CounterAction::count_and_delete : dem::CounterAction::count)};
   }
-  /// Random non-overlapping seeding of the initial region (between the inner walls, the top
-  /// region_height_diameters of the column), one radius inside its faces.
+  /// Random non-overlapping seeding of the initial region (between the inner walls, the
+  /// region_height_diameters ending one diameter below the top face), one radius inside its faces.
   dem::SeedingParams seeding() const {
     const Vec3& o = params_.origin;
     const double d = params_.particle_diameter, s = params_.inner_walls ? inset() : 0.0;
     dem::SeedingParams sp;
-    sp.lo = o + Vec3(s, 0.0, lengths_.z() - params_.region_height_diameters * d);
-    sp.hi = o + Vec3(lengths_.x() - s, width_, lengths_.z());
+    sp.lo = o + Vec3(s, 0.0, lengths_.z() - (params_.region_height_diameters + 1.0) * d);
+    sp.hi = o + Vec3(lengths_.x() - s, width_, lengths_.z() - d);
     sp.radius = 0.5 * d;
     sp.volume_fraction = params_.concentration;
     return sp;
