@@ -3,21 +3,30 @@
 // sliding solution. Writes test1.csv ... test8.csv and PNG figures (plot.py) to --out DIR.
 //
 //   example_02_dem_impact_benchmarks [--out DIR] [--steps-per-contact N]
-//                                    [--contact-lever full_radius|liggghts]
+//                                    [--contact-lever full_radius|liggghts] [--paper-curves FILE]
 //
 // test4.csv has the columns incident_angle_deg, tangential_restitution (of the centre
 // velocity), angular_velocity_rad_s (|omega'|) and rebound_angle_deg (of the contact point)
 // for the aluminium-oxide sphere from 0 to 90 degrees every 2.5 degrees (end points 0.001 deg
 // inside), as in the paper's figures; test5*.csv from Vt = 0.1 m/s, test6*.csv a sphere spinning
 // on the plane; all with the default law (tensile damped tail, LIGGGHTS' Coulomb cap).
+// test4_mindlin_deresiewicz.csv: test 4 (both materials) with the Mindlin-Deresiewicz policy.
+// --paper-curves FILE (tests/dem/reference/chung_ooi_2011_paper_curves.csv) instead writes
+// paper_points.csv: each digitised point of the paper's curves with the value of the default
+// law, the default law with LIGGGHTS' lever and the Mindlin-Deresiewicz policy at its abscissa,
+// and prints each curve's distance (max and RMS) for each.
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "proppant/dem/validation/chung_ooi.hpp"
+#include "proppant/dem/validation/chung_ooi_paper.hpp"
 #include "proppant/io/csv.hpp"
 #include "proppant/io/plot.hpp"
 
@@ -49,21 +58,58 @@ std::vector<double> test6_spins() {
   return {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 10.0, 15.0, 20.0, 30.0, 40.0};
 }
 
+// --paper-curves: the three laws at every point of the paper's curves, and their distances.
+int paper_points(const std::string& curves_file, const std::filesystem::path& out,
+                 chung_ooi::RunOptions opt) {
+  const auto pts = chung_ooi::read_paper_curves(curves_file);
+  auto lig = opt;
+  lig.contact_lever = ContactLever::liggghts;
+  std::ofstream f(out / "paper_points.csv");
+  f.precision(12);
+  f << "test,quantity,curve,x,paper,default,liggghts_lever,mindlin_deresiewicz\n";
+  std::map<std::string, std::array<std::vector<double>, 4>> curves;  // paper, default, lever, MD
+  std::vector<std::string> order;
+  for (const auto& p : pts) {
+    const double v[4] = {p.y, chung_ooi::paper_quantity(p, opt), chung_ooi::paper_quantity(p, lig),
+                         chung_ooi::paper_quantity<HertzMindlinDeresiewicz>(p, opt)};
+    f << p.test << ',' << p.quantity << ',' << p.curve << ',' << p.x;
+    for (double q : v) f << ',' << q;
+    f << '\n';
+    const std::string key = p.test + " " + p.quantity + " " + p.curve;
+    if (!curves.count(key)) order.push_back(key);
+    for (int k = 0; k < 4; ++k) curves[key][k].push_back(v[k]);
+  }
+  std::cout << "distance from the paper's curves: max |d| (max/range), rms |d| (rms/range)\n";
+  const char* names[3] = {"default", "liggghts_lever", "mindlin_deresiewicz"};
+  for (const auto& key : order) {
+    for (int k = 1; k < 4; ++k) {
+      const auto d = chung_ooi::curve_distance(curves[key][0], curves[key][k]);
+      std::cout << key << " " << names[k - 1] << ": max " << d.max_abs << " (" << d.max_rel() << "), rms "
+                << d.rms << " (" << d.rms_rel() << "), range " << d.range << "\n";
+    }
+  }
+  std::cout << "wrote " << (out / "paper_points.csv").string() << "\n";
+  return 0;
+}
+
 int run(int argc, char** argv) {
   std::string out_dir = "example_02_output";
   chung_ooi::RunOptions opt;
   std::string lever = "full_radius";
+  std::string paper_curves;
   proppant::examples::Args args(
       "example_02_dem_impact_benchmarks",
       "Chung & Ooi (2011) DEM tests 1-8 against Hertz theory and rigid-body limits");
   args.text("--out", out_dir, "output directory")
       .real("--steps-per-contact", opt.steps_per_contact, "time steps per Hertz contact duration", 5.0, 1e6)
       .choice("--contact-lever", lever, {"full_radius", "liggghts"},
-              "lever arm of the contact point: r (default) or r - delta/2 (LIGGGHTS)");
+              "lever arm of the contact point: r (default) or r - delta/2 (LIGGGHTS)")
+      .text("--paper-curves", paper_curves, "digitised paper curves: write paper_points.csv only");
   args.parse(argc, argv);
   if (lever == "liggghts") opt.contact_lever = ContactLever::liggghts;
   const std::filesystem::path out = out_dir;
   std::filesystem::create_directories(out);
+  if (!paper_curves.empty()) return paper_points(paper_curves, out, opt);
   double worst = 0;  // largest relative error against theory in the sliding/Hertz checks
   auto rel = [&](double a, double b) {
     const double e = std::abs(a - b) / std::abs(b);
@@ -144,6 +190,26 @@ int run(int argc, char** argv) {
           rel(et, 1 - mu * (1 + e) / tt);
           rel(w, 2.5 * mu * (1 + e) * v0.z() * -1 / R);
         }
+      }
+    }
+  }
+
+  // Test 4 with the Mindlin-Deresiewicz tangential policy (both materials).
+  {
+    io::CsvWriter csv(out / "test4_mindlin_deresiewicz.csv",
+                      {"material", "incident_angle_deg", "tangential_restitution", "angular_velocity_rad_s",
+                       "rebound_angle_deg"});
+    const double R = 0.0025, v = 3.9, mu = 0.092, e = 0.98;
+    for (int which = 0; which < 2; ++which) {
+      const Material m = chung_ooi::with(
+          which == 0 ? chung_ooi::aluminium_oxide() : chung_ooi::aluminium_alloy_test4(), e, mu);
+      for (double deg : test4_angles()) {
+        const double th = deg * pi / 180.0;
+        const Vec3 v0(v * std::sin(th), 0, -v * std::cos(th));
+        const auto r = chung_ooi::sphere_on_plane<HertzMindlinDeresiewicz>(Body{m, R, v0, Vec3::Zero()}, opt);
+        const Vec3 vcp = r.velocity_a + r.angular_velocity_a.cross(Vec3(0, 0, -R));
+        csv.row({double(which), deg, r.velocity_a.x() / v0.x(), std::abs(r.angular_velocity_a.y()),
+                 std::atan2(vcp.x(), vcp.z()) * 180.0 / pi});
       }
     }
   }

@@ -5,6 +5,7 @@
 #include "proppant/dem/contact/contact_law.hpp"
 #include "proppant/dem/contact/hertz_mindlin.hpp"
 #include "proppant/dem/contact/linear_spring_dashpot.hpp"
+#include "proppant/dem/contact/mindlin_deresiewicz.hpp"
 #include "proppant/dem/domain.hpp"
 #include "proppant/dem/insertion_region.hpp"
 #include "proppant/dem/jammed.hpp"
