@@ -88,7 +88,8 @@ int paper_points(const std::string& curves_file, const std::filesystem::path& ou
                 << d.rms << " (" << d.rms_rel() << "), range " << d.range << "\n";
     }
   }
-  std::cout << "wrote " << (out / "paper_points.csv").string() << "\n";
+  io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", out);
+  std::cout << "wrote " << (out / "paper_points.csv").string() << " and paper_curves.png\n";
   return 0;
 }
 

@@ -14,6 +14,40 @@ def load(name):
     return np.genfromtxt(os.path.join(out, name), delimiter=",", names=True)
 
 
+def paper_figure():
+    """--paper-curves: each paper curve (markers) with the three laws at its points."""
+    import csv
+    rows = list(csv.DictReader(open(os.path.join(out, "paper_points.csv"))))
+    keys = []
+    for r in rows:
+        k = (r["test"], r["quantity"])
+        if k not in keys:
+            keys.append(k)
+    fig, axs = plt.subplots(2, 4, figsize=(16, 7))
+    for ax, (t, q) in zip(axs.flat, keys):
+        curves = []
+        for r in rows:
+            if (r["test"], r["quantity"]) == (t, q) and r["curve"] not in curves:
+                curves.append(r["curve"])
+        for i, c in enumerate(curves):
+            pts = [r for r in rows if (r["test"], r["quantity"], r["curve"]) == (t, q, c)]
+            x = [float(r["x"]) for r in pts]
+            col = "C%d" % i
+            ax.plot(x, [float(r["paper"]) for r in pts], "o", color=col, mfc="none", label=c + " (paper)")
+            ax.plot(x, [float(r["default"]) for r in pts], "-", color=col, lw=1, label=c + " default")
+            ax.plot(x, [float(r["mindlin_deresiewicz"]) for r in pts], "--", color=col, lw=1, label=c + " MD")
+        ax.set_title("%s %s" % (t, q), fontsize=8)
+        ax.legend(fontsize=5)
+    fig.suptitle("Chung & Ooi (2011) curves (markers) against the default law (-) and Mindlin-Deresiewicz (--)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "paper_curves.png"), dpi=110)
+
+
+if os.path.exists(os.path.join(out, "paper_points.csv")) and not os.path.exists(os.path.join(out, "test3.csv")):
+    paper_figure()
+    sys.exit(0)
+
+
 # Test 3: restitution
 d = load("test3.csv")
 fig, ax = plt.subplots(figsize=(5, 4))
@@ -38,6 +72,11 @@ t = np.tan(np.radians(th))
 fig, axs = plt.subplots(1, 3, figsize=(12, 3.6))
 axs[0].plot(d["incident_angle_deg"], d["tangential_restitution"], "o", label="proppant")
 axs[0].plot(th, 1 - mu * (1 + e) / t, "k-", label="sliding theory")
+md = load("test4_mindlin_deresiewicz.csv")
+md = md[md["material"] == 0]
+axs[0].plot(md["incident_angle_deg"], md["tangential_restitution"], "x", label="Mindlin-Deresiewicz")
+axs[1].plot(md["incident_angle_deg"], md["angular_velocity_rad_s"], "x")
+axs[2].plot(md["incident_angle_deg"], md["rebound_angle_deg"], "x")
 axs[0].set_ylabel("tangential restitution")
 axs[1].plot(d["incident_angle_deg"], d["angular_velocity_rad_s"], "o")
 axs[1].plot(th, 2.5 * mu * (1 + e) * v * np.cos(np.radians(th)) / R, "k-")

@@ -172,6 +172,38 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("Chung-Ooi two-sphere tests 6 and 8: default law and LIGGGHTS' lever vs LIGGGHTS 3.8",
+          "[dem][contact][chung_ooi][full_range]") {
+  // Sphere a (R = 0.1 m, +0.2 m/s, spin w about z) meets sphere b (-0.2 m/s): test 6, b the same
+  // size spinning w too; test 8, b of 5R, free, not spinning. Al alloy, mu 0.4, e 0.5. LIGGGHTS
+  // 3.8 `pair gran model hertz tangential history` on the same pairs (impact_peer.py, recorded);
+  // 3 % limit as for the plane impacts, relative to max(|LIGGGHTS|, 5 % of the sweep's range).
+  // Measured: default lever <= 0.05 %, LIGGGHTS' lever <= 1e-5.
+  const Material m = chung_ooi::with(chung_ooi::aluminium_alloy(), 0.5, 0.4);
+  for (const char* test : {"test6_pair", "test8_pair"}) {
+    const bool six = std::string(test) == "test6_pair";
+    const auto peer = liggghts(test, "al_alloy");
+    REQUIRE(peer.size() == 10);
+    for (const ContactLever lever : {ContactLever::full_radius, ContactLever::liggghts}) {
+      for (std::size_t i = 0; i < peer.size(); ++i) {
+        const double w = peer[i].x;
+        INFO(test << ", w = " << w << ", lever " << static_cast<int>(lever));
+        const Body a{m, 0.1, Vec3(0.2, 0, 0), Vec3(0, 0, w)};
+        const Body b{m, six ? 0.1 : 0.5, Vec3(-0.2, 0, 0), six ? Vec3(0, 0, w) : Vec3::Zero()};
+        const auto r = chung_ooi::sphere_on_sphere(a, b, {.contact_lever = lever});
+        const double dw = peer_difference(peer, i, 0, r.angular_velocity_a.z());
+        const double dv = peer_difference(peer, i, 1, r.velocity_a.y());
+        CHECK(dw < 0.03);
+        CHECK(dv < 0.03);
+        if (lever == ContactLever::liggghts) {
+          CHECK(dw < 1e-4);
+          CHECK(dv < 1e-4);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("The damped Hertz impulse ODE reproduces the clamped restitution table and e itself",
           "[dem][contact][chung_ooi]") {
   // Reference table (test 3): clamped rebound restitution 0.2 -> 0.325, 0.5 -> 0.550, 0.9 -> 0.902.

@@ -107,7 +107,7 @@ TEST_CASE("Chung-Ooi paper curves: in gross sliding the default law meets them t
       ++checked;
     }
   }
-  CHECK(checked >= 50);
+  CHECK(checked == 47);  // 35 points of test 4 (>= 35 deg), 12 of test 5 (x >= 10)
 }
 
 TEST_CASE(

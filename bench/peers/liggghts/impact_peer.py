@@ -340,6 +340,19 @@ def paper_mode(a, root):
             f.write("test,quantity,curve,x,liggghts\n")
             for (t, q, c, x, y), v in zip(pts, lig_vals):
                 f.write("%s,%s,%s,%.12g,%.12g\n" % (t, q, c, x, v))
+    if a.check_paper_reference:
+        # the recorded values (read by tests/dem/chung_ooi_paper.test.cpp) must be LIGGGHTS' own
+        rec = [l.strip().split(",") for l in open(a.check_paper_reference)
+               if l.strip() and not l.startswith("#") and not l.startswith("test,")]
+        if len(rec) != len(pts):
+            sys.exit("%s: %d rows, %d paper points" % (a.check_paper_reference, len(rec), len(pts)))
+        worst = 0.0
+        for r, (t, q, c, x, y), v in zip(rec, pts, lig_vals):
+            if r[:3] != [t, q, c] or abs(float(r[3]) - x) > 1e-9 * max(1.0, abs(x)):
+                sys.exit("%s: row %s does not match the paper point %s" % (a.check_paper_reference, r, (t, q, c, x)))
+            worst = max(worst, abs(float(r[4]) - v) / max(abs(v), 1e-12))
+        print("recorded LIGGGHTS values: largest relative difference from this run %.3g (limit 1e-6)" % worst)
+        sys.exit(1 if worst > 1e-6 else 0)
     sys.exit(0)
 
 
@@ -365,6 +378,8 @@ def main():
     ap.add_argument("--write-reference", default=None)
     ap.add_argument("--paper", action="store_true",
                     help="distances of proppant's laws and LIGGGHTS from the paper's digitised curves")
+    ap.add_argument("--check-paper-reference", default=None,
+                    help="with --paper: exit 1 unless this recorded file holds this run's LIGGGHTS values")
     ap.add_argument("--write-paper-reference", default=None,
                     help="with --paper: write LIGGGHTS' values at the paper's points (tests/dem/reference/...)")
     ap.add_argument("--limit", type=float, default=0.03)
