@@ -79,6 +79,7 @@ int paper_points(const std::string& curves_file, const std::filesystem::path& ou
     if (!curves.count(key)) order.push_back(key);
     for (int k = 0; k < 4; ++k) curves[key][k].push_back(v[k]);
   }
+  f.close();  // complete before plot.py reads it
   std::cout << "distance from the paper's curves: max |d| (max/range), rms |d| (rms/range)\n";
   const char* names[3] = {"default", "liggghts_lever", "mindlin_deresiewicz"};
   for (const auto& key : order) {
