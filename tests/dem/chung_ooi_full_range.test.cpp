@@ -178,7 +178,7 @@ TEST_CASE("Chung-Ooi two-sphere tests 6 and 8: default law and LIGGGHTS' lever v
   // size spinning w too; test 8, b of 5R, free, not spinning. Al alloy, mu 0.4, e 0.5. LIGGGHTS
   // 3.8 `pair gran model hertz tangential history` on the same pairs (impact_peer.py, recorded);
   // 3 % limit as for the plane impacts, relative to max(|LIGGGHTS|, 5 % of the sweep's range).
-  // Measured: default lever <= 0.05 %, LIGGGHTS' lever <= 1e-5.
+  // Measured: default lever <= 0.047 %, LIGGGHTS' lever 4e-12 (the same arithmetic).
   const Material m = chung_ooi::with(chung_ooi::aluminium_alloy(), 0.5, 0.4);
   for (const char* test : {"test6_pair", "test8_pair"}) {
     const bool six = std::string(test) == "test6_pair";
@@ -196,8 +196,8 @@ TEST_CASE("Chung-Ooi two-sphere tests 6 and 8: default law and LIGGGHTS' lever v
         CHECK(dw < 0.03);
         CHECK(dv < 0.03);
         if (lever == ContactLever::liggghts) {
-          CHECK(dw < 1e-4);
-          CHECK(dv < 1e-4);
+          CHECK(dw < 1e-9);
+          CHECK(dv < 1e-9);
         }
       }
     }

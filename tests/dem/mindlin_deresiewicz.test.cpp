@@ -64,7 +64,7 @@ TEST_CASE("Mindlin-Deresiewicz: virgin loading follows the closed-form curve, fi
   // up to 0.95 u* (T = 0.989 mu N); the curve's slope 8 G* a (1 - T/(mu N))^(1/3) stays finite
   const double e1 = loading_error(500, 0.95 * s.ustar), e2 = loading_error(1000, 0.95 * s.ustar);
   INFO("errors " << e1 << " " << e2);
-  CHECK(e2 < 2e-3);
+  CHECK(e2 < 5e-4);  // measured 2.6e-4 (500 steps: 5.2e-4)
   CHECK_THAT(std::log2(e1 / e2), WithinAbs(1.0, 0.15));
   // initial stiffness: the first increment is 8 G* a du, the default law's k_t
   const HertzMindlinDeresiewicz law;
@@ -89,7 +89,7 @@ TEST_CASE("Mindlin-Deresiewicz: unloading follows Masing's curve and a symmetric
   double t = 0;
   for (int k = 0; k < n; ++k) t = -law.force(s.pm, s.kin(vt), h, dt).x();
   const double tr = virgin(s, ur);
-  CHECK_THAT(t, WithinAbs(tr, 2e-3 * s.mu * s.N));
+  CHECK_THAT(t, WithinAbs(tr, 3e-4 * s.mu * s.N));  // measured 6.5e-5
   double worst = 0;
   for (int k = 1; k <= 2 * n; ++k) {  // back to -u_r
     t = -law.force(s.pm, s.kin(-vt), h, dt).x();
@@ -98,10 +98,10 @@ TEST_CASE("Mindlin-Deresiewicz: unloading follows Masing's curve and a symmetric
     worst = std::max(worst, std::abs(t - masing) / (s.mu * s.N));
   }
   INFO("largest deviation from Masing's unloading curve " << worst);
-  CHECK(worst < 3e-3);
-  CHECK_THAT(t, WithinAbs(-tr, 3e-3 * s.mu * s.N));                            // the mirror point
+  CHECK(worst < 3e-4);                               // measured 6.5e-5
+  CHECK_THAT(t, WithinAbs(-tr, 3e-4 * s.mu * s.N));  // the mirror point (measured 3e-9)
   for (int k = 0; k < 2 * n; ++k) t = -law.force(s.pm, s.kin(vt), h, dt).x();  // reload to +u_r
-  CHECK_THAT(t, WithinAbs(tr, 4e-3 * s.mu * s.N));                             // the loop closes
+  CHECK_THAT(t, WithinAbs(tr, 3e-4 * s.mu * s.N));                             // the loop closes
   // hysteresis: unloaded back to u = 0, MD leaves T_r - 2 mu N (1 - (1 - u_r/(2 u*))^(3/2)) < 0;
   // the default law's linear spring (8 G* a, below the cap here: 0.9 mu N at u_r) gives 0
   Vec3 g = Vec3::Zero(), g2 = Vec3::Zero();
@@ -116,7 +116,7 @@ TEST_CASE("Mindlin-Deresiewicz: unloading follows Masing's curve and a symmetric
     tl = -linear.force(s.pm, s.kin(-vt), g2, dt).x();
   }
   CHECK_THAT(t,
-             WithinAbs(tr - 2 * s.mu * s.N * (1 - std::pow(1 - ur / (2 * s.ustar), 1.5)), 3e-3 * s.mu * s.N));
+             WithinAbs(tr - 2 * s.mu * s.N * (1 - std::pow(1 - ur / (2 * s.ustar), 1.5)), 3e-4 * s.mu * s.N));
   CHECK_THAT(tl, WithinAbs(0.0, 1e-9 * s.mu * s.N));
   CHECK(t < -0.05 * s.mu * s.N);
 }
@@ -136,4 +136,30 @@ TEST_CASE(
   const auto c = co::sphere_on_plane<HertzMindlinDeresiewicz>(co::Body{m, 0.0025, v0, Vec3::Zero()});
   CHECK(c.energy_after <= c.energy_before * (1 + 1e-9));
   CHECK(c.energy_after > 0.9 * c.energy_before);
+}
+
+TEST_CASE("Mindlin-Deresiewicz: a tangential increment below mu dN adds no slip (full stiffness 8 G* a)",
+          "[dem][contact][mindlin_deresiewicz]") {
+  // Mindlin & Deresiewicz for oblique loading: while |dT| < mu dN the slip annulus does not
+  // grow, so even on the reduced part of the virgin curve (T = 0.9 mu N) the increment is
+  // 8 G* a du (Thornton 1991: theta = 1); with dN = 0 it is 8 G* a theta du, theta < 1.
+  const Setup s;
+  const HertzMindlinDeresiewicz law;
+  const double dt = 1e-6, n = 3000, u1 = s.ustar * (1 - std::pow(0.1, 2.0 / 3.0));  // T(u1) = 0.9 mu N
+  Vec3 h = Vec3::Zero();
+  double t = 0;
+  for (int k = 0; k < n; ++k) t = -law.force(s.pm, s.kin(u1 / (n * dt)), h, dt).x();
+  REQUIRE_THAT(t, WithinAbs(0.9 * s.mu * s.N, 1e-3 * s.mu * s.N));
+  const double du = 1e-6 * s.ustar, st = 8 * s.pm.effective_shear_modulus * s.a;
+  // approach velocity such that mu dN = mu 2 E* a (-v_n) dt = 2 (8 G* a du)
+  auto k = s.kin(du / dt);
+  k.normal_velocity = -2 * st * du / (s.mu * 2 * s.pm.effective_youngs_modulus * s.a * dt);
+  Vec3 h1 = h;
+  const double t1 = -law.force(s.pm, k, h1, dt).x();
+  CHECK_THAT(t1 - t, WithinRel(st * du, 1e-6));
+  // the same increment at constant N: reduced stiffness theta = (1 - 0.9)^(1/3) (explicit: T of the step
+  // start)
+  Vec3 h2 = h;
+  const double t2 = -law.force(s.pm, s.kin(du / dt), h2, dt).x();
+  CHECK_THAT(t2 - t, WithinRel(st * du * std::cbrt(1 - t / (s.mu * s.N)), 1e-6));
 }
