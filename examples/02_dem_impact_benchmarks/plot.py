@@ -38,6 +38,8 @@ def paper_figure():
             ax.plot(x, [float(r["mindlin_deresiewicz"]) for r in pts], "--", color=col, lw=1, label=c + " MD")
         ax.set_title("%s %s" % (t, q), fontsize=8)
         ax.legend(fontsize=5)
+    for ax in list(axs.flat)[len(keys):]:
+        ax.axis("off")
     fig.suptitle("Chung & Ooi (2011) curves (markers) against the default law (-) and Mindlin-Deresiewicz (--)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "paper_curves.png"), dpi=110)

@@ -136,6 +136,14 @@ TEST_CASE(
   const auto c = co::sphere_on_plane<HertzMindlinDeresiewicz>(co::Body{m, 0.0025, v0, Vec3::Zero()});
   CHECK(c.energy_after <= c.energy_before * (1 + 1e-9));
   CHECK(c.energy_after > 0.9 * c.energy_before);
+  // the pair pass runs it too (one contact per lane): two spheres, oblique, momentum conserved
+  const Material al = co::with(co::aluminium_alloy(), 0.5, 0.4);
+  const co::Body p{al, 0.1, Vec3(0.2, 0.05, 0), Vec3(0, 0, 2.0)}, q{al, 0.1, Vec3(-0.2, 0, 0), Vec3::Zero()};
+  const auto r = co::sphere_on_sphere<HertzMindlinDeresiewicz>(p, q);
+  CHECK(r.max_overlap > 0);
+  CHECK((r.momentum_after - r.momentum_before).norm() <= 1e-12 * r.momentum_before.norm() + 1e-15);
+  CHECK(std::abs(r.velocity_a.y() - 0.05) > 1e-4);  // a tangential force acted
+  CHECK(r.energy_after < r.energy_before);
 }
 
 TEST_CASE("Mindlin-Deresiewicz: a tangential increment below mu dN adds no slip (full stiffness 8 G* a)",

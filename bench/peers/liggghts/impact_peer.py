@@ -25,9 +25,21 @@ the larger of |LIGGGHTS value| and a floor of 5 % of the quantity's range over t
 rebound angle crosses zero in the micro-slip regime and w' starts at zero, where a relative
 measure is meaningless). Prints the largest difference per quantity, exits 1 above 3 %.
 
+Also the two-sphere tests 6 and 8 (the suite's form, as examples/02 runs them: sphere a, R = 0.1 m,
++0.2 m/s, spin w about z, meets sphere b, -0.2 m/s, of R (test 6, spinning w too) or 5R (test 8,
+free, no spin); Al alloy, mu 0.4, e 0.5) with `pair_style gran model hertz tangential history`,
+dt = t_c/1000; compared quantities v_y' and w_z' of sphere a, same 3 % limit.
+
 Usage: impact_peer.py [--example build/examples/02_dem_impact_benchmarks/example_02_dem_impact_benchmarks]
                       [--liggghts /usr/bin/liggghts] [--work DIR] [--write-reference FILE]
---write-reference writes LIGGGHTS' values as the CSV that tests/dem/chung_ooi.test.cpp reads.
+                      [--paper [--write-paper-reference FILE] [--check-paper-reference FILE]]
+--write-reference writes LIGGGHTS' values as the CSV that tests/dem/chung_ooi_full_range.test.cpp reads.
+--paper runs LIGGGHTS at every digitised point of Chung & Ooi's curves
+(tests/dem/reference/chung_ooi_2011_paper_curves.csv) and prints the distance (max, RMS, and both
+relative to the curve's range) of proppant's default law, its LIGGGHTS lever, its
+Mindlin-Deresiewicz policy (from the example's --paper-curves) and LIGGGHTS 3.8 from each curve;
+--write-paper-reference records LIGGGHTS' values (read by tests/dem/chung_ooi_paper.test.cpp),
+--check-paper-reference exits 1 unless a recorded file holds this run's values (to 1e-6).
 """
 import argparse
 import csv
