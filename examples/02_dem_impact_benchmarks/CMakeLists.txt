@@ -6,7 +6,7 @@ proppant_add_usage_test(02_dem_impact_benchmarks 2 "option --steps-per-contact: 
 # Each live test takes ~30-40 s (LIGGGHTS runs every sweep of tests 4, 5, 6 and the two-sphere
 # tests 6 and 8, or every point of the paper's curves); they are the peer comparison itself.
 find_program(PROPPANT_LIGGGHTS_EXECUTABLE NAMES liggghts)
-find_program(PROPPANT_PYTHON3_EXECUTABLE NAMES python3)
+find_program(PROPPANT_PYTHON3_EXECUTABLE NAMES python3 HINTS /usr/bin)  # Debian's, as the figures use
 if(PROPPANT_BUILD_TESTS AND PROPPANT_LIGGGHTS_EXECUTABLE AND PROPPANT_PYTHON3_EXECUTABLE)
   set(_peer ${PROJECT_SOURCE_DIR}/bench/peers/liggghts/impact_peer.py)
   add_test(NAME "dem: LIGGGHTS 3.8 impacts live, tests 4 5 6 and two-sphere 6 8 (3 % limit)"
