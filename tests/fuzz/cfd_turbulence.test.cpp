@@ -3,6 +3,7 @@
 #include "param_fuzz.hpp"
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/k_epsilon.hpp"
+#include "proppant/cfd/turbulence/launder_sharma.hpp"
 
 using proppant::testing::ParamFuzz;
 using namespace proppant::cfd;
@@ -42,4 +43,21 @@ TEST_CASE("Fuzz: invalid turbulent channel cases are rejected, naming the parame
       .positive("max_time_step", &C::max_time_step)
       .non_negative("steady_tolerance", &C::steady_tolerance);
   fuzz.run([](const C& c) { (void)run_turbulent_channel(c); });
+}
+
+TEST_CASE("Fuzz: invalid LaunderSharmaKEpsilon parameters are rejected, naming the parameter",
+          "[fuzz][cfd][turbulence]") {
+  using P = LaunderSharmaKEpsilon::Params;
+  ParamFuzz<P> fuzz("LaunderSharmaKEpsilon", {});
+  fuzz.positive("c_mu", &P::c_mu)
+      .positive("c1", &P::c1)
+      .positive("c2", &P::c2)
+      .positive("sigma_k", &P::sigma_k)
+      .positive("sigma_epsilon", &P::sigma_epsilon)
+      .positive("initial_k", &P::initial_k)
+      .positive("initial_dissipation", &P::initial_dissipation)
+      .invalid_values("inflow_intensity", &P::inflow_intensity, {0.0, -0.1, 1.0 + 1e-9, 1e300, -1e300})
+      .non_negative("inflow_length_scale", &P::inflow_length_scale)
+      .positive("max_substeps", &P::max_substeps);
+  fuzz.run([](const P& p) { (void)LaunderSharmaKEpsilon(p); });
 }

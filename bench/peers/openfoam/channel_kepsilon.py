@@ -10,7 +10,13 @@ function uses kappa 0.41 and E = exp(0.41 * 5.2) = 8.43 (B = 5.2, as proppant; O
 default E = 9.8 with --default-e). Schemes: bounded Gauss linear for U, bounded Gauss upwind for
 k and epsilon (proppant's transport is first-order upwind too), linear diffusion.
 
-Usage: channel_kepsilon.py [--re-tau 587.19] [--ub 18.654] [--n 20] [--default-e] [--work DIR]
+With --model LaunderSharmaKE: the low-Re Launder-Sharma model integrated to the wall (k = 0,
+epsilon~ = 0 and nut = 0 on the walls: fixedValue), the peer of proppant's
+LaunderSharmaKEpsilon (cfd/turbulence/launder_sharma.hpp); k and epsilon bounded upwind, U
+bounded linear as above.
+
+Usage: channel_kepsilon.py [--re-tau 587.19] [--ub 18.654] [--n 20] [--default-e]
+                           [--model kEpsilon|LaunderSharmaKE] [--work DIR]
 Prints the profile (y+, u+ from the cell centres of the lower half, with the measured u_tau)
 and a last line
     u_tau_openfoam=X y1_plus=Y wall_time_s=Z
@@ -40,7 +46,7 @@ def write(path, cls, obj, body):
         f.write(HEADER.format(cls=cls, obj=obj) + body)
 
 
-def case_files(case, re_tau, ub, n, e_wall):
+def case_files(case, re_tau, ub, n, e_wall, model="kEpsilon"):
     nu = 1.0 / re_tau
     write(os.path.join(case, "system", "blockMeshDict"), "dictionary", "blockMeshDict", f"""
 convertToMeters 1;
@@ -104,7 +110,7 @@ momentumSource
     write(os.path.join(case, "constant", "transportProperties"), "dictionary", "transportProperties",
           f"transportModel Newtonian;\nnu {nu!r};\n")
     write(os.path.join(case, "constant", "turbulenceProperties"), "dictionary", "turbulenceProperties",
-          "simulationType RAS;\nRAS { RASModel kEpsilon; turbulence on; printCoeffs on; }\n")
+          "simulationType RAS;\nRAS { RASModel %s; turbulence on; printCoeffs on; }\n" % model)
     k0 = 1.0 / math.sqrt(0.09)
     eps0 = 0.09 ** 0.75 * k0 ** 1.5 / 0.2
     wall = {
@@ -114,6 +120,10 @@ momentumSource
         "epsilon": "type epsilonWallFunction; value uniform %r;" % eps0,
         "nut": "type nutkWallFunction; Cmu 0.09; kappa 0.41; E %r; value uniform 0;" % e_wall,
     }
+    if model != "kEpsilon":  # low-Re: integrated to the wall
+        wall.update({"k": "type fixedValue; value uniform 1e-14;",
+                     "epsilon": "type fixedValue; value uniform 1e-14;",
+                     "nut": "type fixedValue; value uniform 0;"})
     fields = {
         "U": ("volVectorField", "[0 1 -1 0 0 0 0]", "(%r 0 0)" % ub),
         "p": ("volScalarField", "[0 2 -2 0 0 0 0]", "0"),
@@ -157,13 +167,14 @@ def main():
     ap.add_argument("--ub", type=float, default=18.654)
     ap.add_argument("--n", type=int, default=20)
     ap.add_argument("--default-e", action="store_true")
+    ap.add_argument("--model", default="kEpsilon", choices=["kEpsilon", "LaunderSharmaKE"])
     ap.add_argument("--work", default=None)
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="proppant_of_channel_")
     case = os.path.join(work, "channel_n%d" % a.n)
     shutil.rmtree(case, ignore_errors=True)
     e_wall = 9.8 if a.default_e else math.exp(0.41 * 5.2)
-    case_files(case, a.re_tau, a.ub, a.n, e_wall)
+    case_files(case, a.re_tau, a.ub, a.n, e_wall, a.model)
     env = dict(os.environ)
     env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     t0 = time.time()
@@ -181,7 +192,7 @@ def main():
     u_tau = math.sqrt(g * 1.0)
     u = read_internal(os.path.join(case, last, "U"))
     hy = 2.0 / a.n
-    print("# OpenFOAM simpleFoam kEpsilon, %d cells across, E = %.4f, iterations %s" % (a.n, e_wall, last))
+    print("# OpenFOAM simpleFoam %s, %d cells across, E = %.4f, iterations %s" % (a.model, a.n, e_wall, last))
     print("y_plus,u_plus")
     for j in range(a.n // 2):
         y = (j + 0.5) * hy

@@ -111,11 +111,21 @@ class ViscosityField {
   const std::array<Field3<double>, 3>& edge_fields() const { return eta_edge_; }
 
   /// Checkpoint of the shear-dependent state (detail/flow_checkpoint.hpp); nothing when constant.
-  /// A transported closure's k and epsilon are not in the checkpoint yet: refused, not lost.
+  /// A transported closure saves its own fields (k, epsilon) first; one without save/load is
+  /// refused, not lost.
+  static constexpr bool turbulence_saves =
+      requires(const Turbulence& t, Turbulence& m, io::BinaryOut& o, io::BinaryIn& i) {
+    t.save(o);
+    m.load(i);
+  };
   void save(io::BinaryOut& out) const {
-    if constexpr (transported)
-      throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
-                    " carries transported fields (k, epsilon) that save/load does not hold yet");
+    if constexpr (transported) {
+      if constexpr (turbulence_saves)
+        turbulence_.save(out);
+      else
+        throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
+                      " carries transported fields that it has no save/load for");
+    }
     if constexpr (!constant) {
       out << eta_max_ << eta_ref_;
       detail::put_field(out, eta_cell_);
@@ -127,9 +137,13 @@ class ViscosityField {
     }
   }
   void load(io::BinaryIn& in) {
-    if constexpr (transported)
-      throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
-                    " carries transported fields (k, epsilon) that save/load does not hold yet");
+    if constexpr (transported) {
+      if constexpr (turbulence_saves)
+        turbulence_.load(in);
+      else
+        throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
+                      " carries transported fields that it has no save/load for");
+    }
     if constexpr (!constant) {
       in >> eta_max_ >> eta_ref_;
       detail::get_field(in, eta_cell_, "eta");

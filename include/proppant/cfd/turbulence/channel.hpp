@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Fully developed turbulent channel flow with the k-epsilon closure: the verification case of
-/// the turbulence policy (tests/cfd/turbulence.test.cpp), with
+/// Fully developed turbulent channel flow with a k-epsilon closure (the standard one with wall
+/// functions, or the low-Re Launder-Sharma one): the verification case of the turbulence
+/// policies (tests/cfd/turbulence*.test.cpp), with
 /// the two closed-form references it is compared with.
 ///
 ///   - The log law u+ = ln(y+) / kappa + B, kappa = 0.41, B = 5.2 (the dissertation's constants,
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "proppant/cfd/boundary_conditions.hpp"
@@ -88,11 +90,13 @@ struct TurbulentChannelResult {
   std::vector<double> epsilon_plus;  ///< epsilon nu / u_tau^4 there
 };
 
-/// Run the periodic channel to a steady state (or c.end_time) and return u_tau and u+(y+).
-/// `fluid` must have the viscosity 1 / friction_reynolds at the wall shear rate for u+ to mean
-/// what it says (a Newtonian fluid by default).
-template <rheology::Rheology Fluid = rheology::Newtonian>
-TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std::optional<Fluid> fluid = {}) {
+/// Run the periodic channel with the closure `model` (KEpsilon, LaunderSharmaKEpsilon; c.closure
+/// then only sets the initial state's C_mu and kappa) to a steady state (or c.end_time) and
+/// return u_tau and u+(y+). `fluid` must have the viscosity 1 / friction_reynolds at the wall
+/// shear rate for u+ to mean what it says (a Newtonian fluid by default).
+template <TurbulenceModel Model, rheology::Rheology Fluid = rheology::Newtonian>
+requires TransportedTurbulence<Model> TurbulentChannelResult
+run_turbulent_channel_with(const TurbulentChannelCase& c, Model model, std::optional<Fluid> fluid = {}) {
   constexpr const char* who = "run_turbulent_channel";
   require_positive(who, "friction_reynolds", c.friction_reynolds);
   require_positive(who, "bulk_velocity", c.bulk_velocity);
@@ -118,11 +122,11 @@ TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std:
   fp.density = rho;
   fp.max_time_step = c.max_time_step;
   fp.momentum_tolerance = 1e-10;
-  using Flow = IncompressibleFlow<Fluid, KEpsilon>;
+  using Flow = IncompressibleFlow<Fluid, Model>;
   Fluid f = fluid ? *fluid : Fluid{};
   if constexpr (std::is_same_v<Fluid, rheology::Newtonian>)
     if (!fluid) f = rheology::Newtonian({rho * nu});
-  Flow flow(grid, bc, f, fp, mask, KEpsilon(c.closure));
+  Flow flow(grid, bc, f, fp, mask, std::move(model));
   flow.set_drive(FlowRateControl{0, c.bulk_velocity});
   // Start from the 1/7 power law at the bulk velocity and k, eps of a log layer (u_tau = 1).
   const double ub = c.bulk_velocity;
@@ -155,17 +159,25 @@ TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std:
   r.end_time = flow.time();
   r.steps = flow.steps();
   r.friction_velocity = std::sqrt(std::max(flow.driving_pressure_gradient()[0], 0.0) * h / rho);
-  double tw = 0.0;
-  int nw = 0;
-  for (const auto& w : flow.turbulence().wall_faces())
-    if (w.axis == 1 && w.side == 0) {
-      tw += w.shear_stress;
-      ++nw;
-    }
-  r.wall_friction_velocity = nw > 0 ? std::sqrt(tw / nw) : 0.0;
+  const Index j0 = masked ? 1 : 0;
+  if constexpr (requires { flow.turbulence().wall_faces(); }) {
+    double tw = 0.0;
+    int nw = 0;
+    for (const auto& w : flow.turbulence().wall_faces())
+      if (w.axis == 1 && w.side == 0) {
+        tw += w.shear_stress;
+        ++nw;
+      }
+    r.wall_friction_velocity = nw > 0 ? std::sqrt(tw / nw) : 0.0;
+  } else {
+    // Wall-resolved: nu dU/dy at the wall from the quadratic through U = 0, the first and the
+    // second cell (y = h/2, 3h/2): dU/dy = (9 U_1 - U_2) / (3 h).
+    const double u1 = flow.cell_velocity(0, j0, 0)[0], u2 = flow.cell_velocity(0, j0 + 1, 0)[0];
+    r.wall_friction_velocity = std::sqrt(std::max(nu * (9.0 * u1 - u2) / (3.0 * hy), 0.0));
+  }
   const double ut = r.friction_velocity;
   r.first_cell_y_plus = 0.5 * grid.spacing(1) * ut / nu;
-  for (Index j = masked ? 1 : 0; j < ny / 2; ++j) {
+  for (Index j = j0; j < ny / 2; ++j) {
     const double y = grid.cell_centre(0, j, 0)[1];
     r.y_plus.push_back(y * ut / nu);
     r.u_plus.push_back(flow.cell_velocity(0, j, 0)[0] / ut);
@@ -173,6 +185,12 @@ TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std:
     r.epsilon_plus.push_back(flow.turbulence().dissipation(0, j, 0) * nu / (ut * ut * ut * ut));
   }
   return r;
+}
+
+/// The channel with the standard k-epsilon closure of c.closure (wall functions).
+template <rheology::Rheology Fluid = rheology::Newtonian>
+TurbulentChannelResult run_turbulent_channel(const TurbulentChannelCase& c, std::optional<Fluid> fluid = {}) {
+  return run_turbulent_channel_with<KEpsilon, Fluid>(c, KEpsilon(c.closure), std::move(fluid));
 }
 
 }  // namespace proppant::cfd

@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -48,23 +49,20 @@
 #include <vector>
 
 #include "proppant/cfd/boundary_conditions.hpp"
+#include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/turbulence.hpp"
 #include "proppant/cfd/turbulence/detail/edge_viscosity.hpp"
+#include "proppant/cfd/turbulence/detail/inflow.hpp"
 #include "proppant/cfd/turbulence/scalar_transport.hpp"
 #include "proppant/cfd/turbulence/wall_functions.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
+#include "proppant/io/checkpoint.hpp"
 
 namespace proppant::cfd {
-
-/// A pair of turbulence values at one point.
-struct KEpsilonValue {
-  double k = 0.0;            ///< turbulent kinetic energy [m^2/s^2]
-  double dissipation = 0.0;  ///< epsilon [m^2/s^3]
-};
 
 /// The standard k-epsilon closure with log-law wall functions (see the file comment).
 class KEpsilon {
@@ -238,6 +236,23 @@ class KEpsilon {
   /// Sub-steps of the last advance.
   int last_substeps() const { return last_substeps_; }
 
+  // ---- checkpoint (the flow engine's save/load carries it: viscosity_field.hpp) --------------
+  /// k, epsilon (whole fields, ghosts included, raw doubles), the step counters and a digest of
+  /// the constants: what the next step reads (the rest is recomputed at its start).
+  void save(io::BinaryOut& out) const {
+    out << params_digest() << steps_ << last_substeps_;
+    detail::put_field(out, k_);
+    detail::put_field(out, eps_);
+  }
+  /// Restore what save() wrote; refuses another model's constants (IoError).
+  void load(io::BinaryIn& in) {
+    require_attached("load");
+    in.expect(params_digest(), std::string(name()) + " constants (C_mu, C1, C2, sigmas, wall function)");
+    in >> steps_ >> last_substeps_;
+    detail::get_field(in, k_, "k");
+    detail::get_field(in, eps_, "epsilon");
+  }
+
   /// One wall face of a near-wall cell, as of the last eddy_viscosity call.
   struct WallFace {
     Index q = 0;                ///< cell (linear index)
@@ -268,6 +283,15 @@ class KEpsilon {
     require_non_negative(name(), "inflow_length_scale", p.inflow_length_scale);
     if (p.max_substeps < 1) throw_invalid(name(), "max_substeps", p.max_substeps, "[1, inf)");
     return p;
+  }
+
+  std::uint64_t params_digest() const {
+    io::BinaryOut b;
+    b << std::string(name()) << params_.c_mu << params_.c1 << params_.c2 << params_.sigma_k
+      << params_.sigma_epsilon << params_.von_karman_constant << params_.log_law_intercept
+      << static_cast<int>(params_.wall_function) << params_.inflow_intensity << params_.inflow_length_scale
+      << params_.max_substeps;
+    return io::detail::fnv1a(b.bytes());
   }
 
   void require_attached(const char* what) const {
@@ -333,65 +357,8 @@ class KEpsilon {
 
   // The ghost cells beyond Inflow faces hold the inflow k and eps (applied every sub-step).
   void collect_inflow(const TurbulenceFlowState& s) {
-    const FaceLayout& L = s.layout;
-    const BoxBoundary& bc = s.ghosts.boundary();
-    inflow_.clear();
-    for (int a = 0; a < 3; ++a) {
-      if (L.periodic(a)) continue;
-      for (int side = 0; side < 2; ++side) {
-        if (!std::holds_alternative<Inflow>(bc.at(a, side))) continue;
-        const int b = (a + 1) % 3, d = (a + 2) % 3;
-        const Index sa = L.stride(a);
-        auto for_face = [&](auto&& f) {
-          for (Index jb = 0; jb < L.n(b); ++jb)
-            for (Index jd = 0; jd < L.n(d); ++jd) {
-              std::array<Index, 3> idx{};
-              idx[b] = jb;
-              idx[d] = jd;
-              idx[a] = side == 0 ? 0 : L.n(a) - 1;
-              const Index q = L.linear(idx[0], idx[1], idx[2]);
-              if (L.is_solid(q)) continue;
-              f(idx, q, side == 0 ? q : q + sa, side == 0 ? q - sa : q + sa);
-            }
-        };
-        if (params_.inflow) {
-          for_face([&](const std::array<Index, 3>& idx, Index, Index, Index ghost) {
-            Vec3 x = grid_.cell_centre(idx[0], idx[1], idx[2]);
-            x[a] += (side == 0 ? -0.5 : 0.5) * L.h(a);
-            const KEpsilonValue v = params_.inflow(x);
-            if (!(v.k > 0.0) || !(v.dissipation > 0.0) || !std::isfinite(v.k) ||
-                !std::isfinite(v.dissipation))
-              throw InvalidParameter(std::string(name()) +
-                                     ": Params::inflow returned k = " + proppant::detail::format_value(v.k) +
-                                     ", dissipation = " + proppant::detail::format_value(v.dissipation) +
-                                     " on face " + face_name(make_face(a, side)) +
-                                     "; both must be in (0, inf)");
-            inflow_.push_back({ghost, v});
-          });
-          continue;
-        }
-        double sum = 0.0, count = 0.0;
-        for_face([&](const std::array<Index, 3>&, Index, Index face, Index) {
-          sum += std::abs(s.velocity[a][face]);
-          count += 1.0;
-        });
-        const double speed = count > 0.0 ? sum / count : 0.0;
-        const double k_in = std::max(1.5 * std::pow(params_.inflow_intensity * speed, 2), 1e-300);
-        double l = params_.inflow_length_scale;
-        if (l <= 0.0) {
-          double across = std::numeric_limits<double>::infinity(), smallest = across;
-          for (int c : {b, d}) {
-            smallest = std::min(smallest, grid_.length(c));
-            if (!L.periodic(c)) across = std::min(across, grid_.length(c));
-          }
-          l = 0.14 * (std::isfinite(across) ? across : smallest);
-        }
-        const double e_in = std::pow(params_.c_mu, 0.75) * k_in * std::sqrt(k_in) / l;
-        for_face([&](const std::array<Index, 3>&, Index, Index, Index ghost) {
-          inflow_.push_back({ghost, KEpsilonValue{k_in, e_in}});
-        });
-      }
-    }
+    detail::turbulence_inflow(s, grid_, params_.c_mu, params_.inflow_intensity, params_.inflow_length_scale,
+                              params_.inflow, name(), inflow_);
   }
 
   void check(const FaceLayout& L) const {
@@ -414,11 +381,7 @@ class KEpsilon {
   std::array<Field3<double>, 3> mut_edge_, mut_wall_;
   CellFaces faces_;
   std::vector<WallFace> walls_;
-  struct InflowGhost {
-    Index ghost;
-    KEpsilonValue value;
-  };
-  std::vector<InflowGhost> inflow_;
+  std::vector<detail::TurbulenceInflowGhost> inflow_;
   long steps_ = 0;
   int last_substeps_ = 0;
 };

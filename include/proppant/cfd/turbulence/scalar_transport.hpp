@@ -14,7 +14,10 @@
 /// (positivity of k and epsilon). rate() gives that sum; the k-epsilon step sub-cycles to stay
 /// below 1. The ghost cell beyond an inflow face holds the inflow value of the scalar (a face
 /// value: half a cell away, so the diffusive coefficient doubles there); beyond a periodic face
-/// the wrapped value. Walls, solid cells and open faces carry no flux (zero gradient).
+/// the wrapped value. Open faces carry no flux (zero gradient); walls and solid cells carry none
+/// either (WallScalar::zero_flux, the wall-function model) or hold phi = 0 on the wall face,
+/// half a cell away (WallScalar::zero_value, the low-Re model's k = 0 and eps~ = 0), which adds
+/// 2 D_P / h^2 (0 - phi_P) and keeps the step a convex combination (with the value 0).
 /// Units: phi any, u [m/s], D [m^2/s], dt [s].
 
 #include <algorithm>
@@ -88,12 +91,18 @@ class CellFaces {
   std::vector<std::array<CellFaceKind, 6>> kinds_;
 };
 
+/// What a wall (box wall or solid cell) imposes on a cell-centred scalar.
+enum class WallScalar : std::uint8_t {
+  zero_flux,  ///< no flux (zero gradient)
+  zero_value  ///< phi = 0 on the wall face (Dirichlet, half a cell from the centre)
+};
+
 namespace scalar_transport {
 
 /// sum over the faces of P of (F_in / h + D_f / h^2) [1/s]: one explicit step is bounded for
 /// dt * rate <= 1.
 inline double rate(const FaceLayout& L, const CellFaces& F, const VelocityField& u,
-                   const Field3<double>& diffusivity, Index q) {
+                   const Field3<double>& diffusivity, Index q, WallScalar wall = WallScalar::zero_flux) {
   double r = 0.0;
   for (int ia = 0; ia < L.nlive(); ++ia) {
     const int a = L.live(ia);
@@ -101,6 +110,10 @@ inline double rate(const FaceLayout& L, const CellFaces& F, const VelocityField&
     const double h = L.h(a);
     for (int s = 0; s < 2; ++s) {
       const CellFaceKind kind = F.kind(q, a, s);
+      if (kind == CellFaceKind::wall && wall == WallScalar::zero_value) {
+        r += 2.0 * diffusivity[q] / (h * h);
+        continue;
+      }
       if (kind != CellFaceKind::interior && kind != CellFaceKind::inflow) continue;
       const Index qn = s == 0 ? q - sa : q + sa;
       const double inflow = s == 0 ? std::max(u[a][q], 0.0) : std::max(-u[a][q + sa], 0.0);
@@ -115,7 +128,8 @@ inline double rate(const FaceLayout& L, const CellFaces& F, const VelocityField&
 /// out = phi + dt [upwind advection + diffusion] at fluid cell q (ghosts of phi filled: periodic
 /// wrap and inflow values).
 inline double step(const FaceLayout& L, const CellFaces& F, const VelocityField& u, const Field3<double>& phi,
-                   const Field3<double>& diffusivity, double dt, Index q) {
+                   const Field3<double>& diffusivity, double dt, Index q,
+                   WallScalar wall = WallScalar::zero_flux) {
   double change = 0.0;
   const double p = phi[q];
   for (int ia = 0; ia < L.nlive(); ++ia) {
@@ -124,6 +138,10 @@ inline double step(const FaceLayout& L, const CellFaces& F, const VelocityField&
     const double h = L.h(a);
     for (int s = 0; s < 2; ++s) {
       const CellFaceKind kind = F.kind(q, a, s);
+      if (kind == CellFaceKind::wall && wall == WallScalar::zero_value) {
+        change -= 2.0 * diffusivity[q] / (h * h) * p;
+        continue;
+      }
       if (kind != CellFaceKind::interior && kind != CellFaceKind::inflow) continue;
       const Index qn = s == 0 ? q - sa : q + sa;
       const double inflow = s == 0 ? std::max(u[a][q], 0.0) : std::max(-u[a][q + sa], 0.0);
