@@ -28,7 +28,7 @@ static_assert(!LocalTurbulence<LaunderSharmaKEpsilon>);
 
 namespace {
 
-// u+(y+) of MKM (1999), tests/cfd/data/mkm1999/ (README there), linear between the 129 points.
+// u+(y+) of MKM (1999), tests/cfd/data/mkm1999/ (README there), linear between the points.
 struct Dns {
   std::vector<double> y_over_h, y_plus, u_plus;
   double at(double yp) const {
@@ -40,7 +40,7 @@ struct Dns {
     const double t = (yp - y_plus[i - 1]) / (y_plus[i] - y_plus[i - 1]);
     return u_plus[i - 1] + t * (u_plus[i] - u_plus[i - 1]);
   }
-  // U_b+ = int_0^1 U+ d(y/h), trapezoid over the 129 points.
+  // U_b+ = int_0^1 U+ d(y/h), trapezoid over the points.
   double bulk() const {
     double s = 0.0;
     for (std::size_t i = 1; i < y_plus.size(); ++i)
@@ -49,13 +49,14 @@ struct Dns {
   }
 };
 
-Dns read_dns(const std::string& file) {
+// chan180.means holds 65 points from the wall to the centre, chan395.means 129.
+Dns read_dns(const std::string& file, std::size_t rows) {
   const auto t = io::read_csv(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/" + file);
   Dns d;
   d.y_over_h = t.column("y_over_h");
   d.y_plus = t.column("y_plus");
   d.u_plus = t.column("u_plus");
-  REQUIRE(d.y_plus.size() == 129);
+  REQUIRE(d.y_plus.size() == rows);
   return d;
 }
 
@@ -110,7 +111,7 @@ TEST_CASE("Launder-Sharma channel at Re_tau 180, y1+ 1: u_tau and u+ (y+ >= 5) w
           "[cfd][turbulence][low-re][channel]") {
   // Reference: MKM (1999) chan180.means (Re_tau = 178.12), driven at its U_b+ (trapezoid), so the
   // DNS's u_tau is 1. 180 cells across: first cell centre at y+ 0.96.
-  const Dns dns = read_dns("chan180_means.csv");
+  const Dns dns = read_dns("chan180_means.csv", 65);
   CHECK_THAT(dns.bulk(), WithinAbs(15.679, 1e-3));
   const auto r = run_turbulent_channel_with(low_re_case(178.12, dns.bulk(), 180), LaunderSharmaKEpsilon());
   REQUIRE(r.steady);
@@ -134,7 +135,7 @@ TEST_CASE("Launder-Sharma channel at Re_tau 395, y1+ 1: u_tau and u+ (y+ >= 5) w
           "[cfd][turbulence][low-re][channel]") {
   // MKM (1999) chan395.means (Re_tau = 392.24), 400 cells across (y1+ 0.96). dt <= 0.02 h/u_tau:
   // the segregated k-eps / momentum coupling does not settle at 0.05 on this grid (no steady state).
-  const Dns dns = read_dns("chan395_means.csv");
+  const Dns dns = read_dns("chan395_means.csv", 129);
   auto c = low_re_case(392.24, dns.bulk(), 400);
   c.max_time_step = 0.02;
   const auto r = run_turbulent_channel_with(c, LaunderSharmaKEpsilon());
@@ -158,7 +159,7 @@ TEST_CASE("Launder-Sharma channel agrees with OpenFOAM v1912's LaunderSharmaKE o
   // grid-sensitive at y1+ ~ 3); the difference, the two discretisations' (OpenFOAM's Gauss-linear
   // gradients of sqrt(k) and of grad U, ours the quadratic through the wall value), shrinks with
   // refinement: 3 % at N = 72, 0.5 % at N = 180 (measured +1.93 %, -0.30 %).
-  const Dns dns = read_dns("chan180_means.csv");
+  const Dns dns = read_dns("chan180_means.csv", 65);
   const auto coarse =
       run_turbulent_channel_with(low_re_case(178.12, dns.bulk(), 72), LaunderSharmaKEpsilon());
   const auto fine = run_turbulent_channel_with(low_re_case(178.12, dns.bulk(), 180), LaunderSharmaKEpsilon());

@@ -142,20 +142,33 @@ TEST_CASE("Branched slot flow: exactly beta of the inflow leaves through the bra
       const BranchedSlot s(p);
       cfd::FlowParams fp;
       fp.density = p.fluid_density;
-      cfd::IncompressibleFlow flow(s.grid(), s.boundary(), rheology::Newtonian({p.consistency}), fp,
-                                   s.solid_mask());
-      for (int k = 0; k < 30; ++k) flow.step();
-      const Index j_cut = s.grid().cells(1) - 3;
-      const Fluxes f = fluxes(flow, j_cut);
+      Fluxes f;
+      double divergence = 1.0, time = 0.0;
+      auto run = [&](auto& flow) {
+        for (int k = 0; k < 30; ++k) flow.step();
+        f = fluxes(flow, s.grid().cells(1) - 3);
+        divergence = flow.relative_divergence();
+        time = flow.time();
+      };
+      if (regime == SlotFlowRegime::laminar) {
+        cfd::IncompressibleFlow flow(s.grid(), s.boundary(), rheology::Newtonian({p.consistency}), fp,
+                                     s.solid_mask());
+        run(flow);
+      } else {
+        // Re_s 4000 with the low-Re closure (the first cell at y+ ~ 1 here), small steps.
+        fp.max_time_step = 5e-5;
+        cfd::IncompressibleFlow<rheology::Newtonian, cfd::LaunderSharmaKEpsilon> flow(
+            s.grid(), s.boundary(), rheology::Newtonian({p.consistency}), fp, s.solid_mask());
+        run(flow);
+      }
       INFO("regime " << (regime == SlotFlowRegime::laminar ? "laminar" : "turbulent") << ", beta " << beta
                      << ": inlet " << f.inlet << ", outlet 1 " << f.outlet1 << ", branch " << f.outlet2
-                     << ", cut " << f.branch_cut << ", t " << flow.time());
+                     << ", cut " << f.branch_cut << ", t " << time);
       CHECK(f.inlet > 0.0);
       CHECK_THAT(f.outlet1 / f.inlet, WithinRel(1.0 - beta, 1e-12));
       CHECK_THAT(f.outlet2 / f.inlet, WithinRel(beta, 0.005));
       CHECK_THAT(f.branch_cut / f.inlet, WithinRel(beta, 0.005));
-      CHECK(flow.relative_divergence() < 1e-8);
-      // The branch flow goes up the branch: positive v at mid-branch on the axis.
+      CHECK(divergence < 1e-8);
       std::printf("branched slot split (%s, beta %.2f): %.8f, cut %.8f (error %.2e)\n",
                   regime == SlotFlowRegime::laminar ? "laminar" : "turbulent", beta, f.outlet2 / f.inlet,
                   f.branch_cut / f.inlet, std::abs(f.outlet2 / f.inlet / beta - 1.0));
