@@ -261,8 +261,8 @@ TEST_CASE("Branched slot parameters are validated, naming the parameter",
 
 TEST_CASE("Branched slot composes into ResolvedSolver: particles are inserted and the flow stays solenoidal",
           "[geometry][branched-slot][solver]") {
-  using Solver = solver::ResolvedSolver<rheology::Newtonian, dem::HertzMindlin,
-                                        coupling::FictitiousDomain<coupling::WithoutRotation>, BranchedSlot>;
+  using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin,
+                                coupling::FictitiousDomain<coupling::WithoutRotation>, BranchedSlot>;
   CHECK(Solver::name().find(", BranchedSlot>") != std::string::npos);
   const BranchedSlot slot(small());
   Solver::Params p;
