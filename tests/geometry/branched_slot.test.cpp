@@ -55,7 +55,7 @@ Fluxes fluxes(const Flow& flow, Index j_cut) {
 }
 }  // namespace
 
-TEST_CASE("Branched slot defaults are Table 6.1's; Re_s (6.9) and the insertion rate (6.7) follow",
+TEST_CASE("Branched slot defaults are Table 6.1's, and Re_s (6.9) and the insertion rate (6.7) follow",
           "[geometry][branched-slot]") {
   const BranchedSlot s;
   const auto& p = s.params();
@@ -107,13 +107,16 @@ TEST_CASE("Branched slot grid and solid mask: the main slot and the branch are f
   CHECK_FALSE(solid_at(g.length(0) - 0.5 * d, 0.5 * h));  // main slot, downstream
   CHECK(solid_at(0.5 * d, s.width1() + 0.5 * d));         // above the slot, upstream
   CHECK(solid_at(g.length(0) - 0.2 * d, g.length(1) - 0.2 * d));
-  // On the branch axis, halfway across, at 3 d along it: fluid; one W2 to either side: solid.
+  // On the branch axis, halfway across, at 3 d along it: fluid; one opening length (W2 / sin
+  // theta) to either side at the same height: solid.
   const double th = std::numbers::pi / 3.0;
   const Vec3 t(std::cos(th), std::sin(th), 0), n(std::sin(th), -std::cos(th), 0);
   const Vec3 mid = Vec3(s.opening_start(), s.width1(), 0) + 3 * d * t + 0.5 * s.width2() * n;
+  REQUIRE(mid.y() > s.width1() + d);
+  const double opening = s.opening_end() - s.opening_start();
   CHECK_FALSE(solid_at(mid.x(), mid.y()));
-  CHECK(solid_at((mid + s.width2() * n).x(), (mid + s.width2() * n).y()));
-  CHECK(solid_at((mid - s.width2() * n).x(), (mid - s.width2() * n).y()));
+  CHECK(solid_at(mid.x() + opening, mid.y()));
+  CHECK(solid_at(mid.x() - opening, mid.y()));
   // Faces: inlet and outlet 1 prescribed, the branch end at p = 0, no slip below, periodic z.
   CHECK(std::holds_alternative<cfd::Inflow>(s.boundary()[cfd::Face::x_low]));
   CHECK(std::holds_alternative<cfd::Inflow>(s.boundary()[cfd::Face::x_high]));
@@ -198,7 +201,7 @@ TEST_CASE("Branched slot DEM side: polygon walls with the opening, the insertion
   const auto& bw_down = std::get<dem::PolygonWall>(walls[3]);
   const double th = std::numbers::pi / 3.0;
   const Vec3 t(std::cos(th), std::sin(th), 0), n(std::sin(th), -std::cos(th), 0);
-  const Vec3 on_axis = Vec3(s.opening_start(), w1, 0.4 * d) + 2 * d * t + 0.5 * s.width2() * n;
+  const Vec3 on_axis = Vec3(s.opening_start(), w1, 0.4 * d) + 4 * d * t + 0.5 * s.width2() * n;
   CHECK_THAT(bw_up.closest(on_axis).distance + bw_down.closest(on_axis).distance,
              WithinRel(s.width2(), 1e-9));
   // Insertion: 2.5 d to 5 d before the opening, across the slot, at (6.7), x velocity <u>(1 - c).
@@ -267,6 +270,7 @@ TEST_CASE("Branched slot composes into ResolvedSolver: particles are inserted an
   const BranchedSlot slot(small());
   Solver::Params p;
   p.flow.density = 1000.0;
+  p.flow.max_time_step = 2e-4;
   p.dem.time_step = 2e-6;
   dem::Material m;
   m.density = 2650.0;
