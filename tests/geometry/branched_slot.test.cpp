@@ -267,7 +267,12 @@ TEST_CASE("Branched slot composes into ResolvedSolver: particles are inserted an
   using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin,
                                 coupling::FictitiousDomain<coupling::WithoutRotation>, BranchedSlot>;
   CHECK(Solver::name().find(", BranchedSlot>") != std::string::npos);
-  const BranchedSlot slot(small());
+  // H = 3 d, not Table 6.1's 2 d: the DEM's neighbour list needs a periodic length above
+  // 2 (2 r + skin) = 2.5 d for a unique minimum image (dem/neighbour_list.hpp), so H = 2 d
+  // cannot run yet (docs/coupling.md, "BranchedSlot").
+  auto sp = small();
+  sp.height_over_d = 3.0;
+  const BranchedSlot slot(sp);
   Solver::Params p;
   p.flow.density = 1000.0;
   p.flow.max_time_step = 2e-4;
