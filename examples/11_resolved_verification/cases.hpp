@@ -106,24 +106,33 @@ struct WallDrag {
 /// from it). The net flux along x is held at zero (FlowRateControl): in the unbounded slot the
 /// flux through any cross-section vanishes (div u = 0 with the fluid at rest far away).
 /// Defaults: t_end = 0.6 W^2 / nu (K within 1e-3 of its t = 1 value), dt = 0.01 W^2 / nu.
+/// Frame::sphere is the same Stokes problem seen from the sphere (Galilean): the sphere at rest,
+/// the walls moving at -U, the mean velocity over all faces -U. FictitiousDomain reaches its
+/// steady drag there by t = 0.2 W^2 / nu; towed (Frame::lab) it creeps towards the same value
+/// over ~3 W^2 / nu with a +-0.5 % step-to-step oscillation (docs/coupling.md).
+enum class Frame { lab, sphere };
+
 template <class Scheme>
 WallDrag towed_between_walls(double cells_per_d, double d_over_w, double lateral_over_w, double t_end = 0.6,
-                             double dt = 0.01) {
+                             double dt = 0.01, Frame frame = Frame::lab) {
   const Index nw = static_cast<Index>(std::lround(cells_per_d / d_over_w));
   const Index nl = static_cast<Index>(std::lround(lateral_over_w * static_cast<double>(nw)));
   const double h = 1.0 / static_cast<double>(nw), d = d_over_w, U = 1e-2;
-  Slot slot(Vec3(nl * h, nl * h, 1.0), {nl, nl, nw});
+  const bool lab = frame == Frame::lab;
+  const Vec3 wall = lab ? Vec3::Zero() : Vec3(-U, 0, 0);
+  Slot slot(Vec3(nl * h, nl * h, 1.0), {nl, nl, nw}, wall, wall);
   SlotSolver<Scheme> s(slot, rheology::Newtonian({1.0}), {unit_material(1.0)},
                        stokes_params<Scheme>(dt, false));
-  s.flow().set_drive(cfd::FlowRateControl{0, 0.0});
+  s.flow().set_drive(cfd::FlowRateControl{0, lab ? 0.0 : -U});
+  if (!lab) s.flow().velocity(0).fill(-U);
   dem::ParticleSpec sp;
   sp.position = Vec3(0.5 * nl * h, 0.5 * nl * h, 0.5);
   sp.radius = 0.5 * d;
-  sp.velocity = Vec3(U, 0, 0);
+  sp.velocity = lab ? Vec3(U, 0, 0) : Vec3::Zero();
   s.add_particle(sp, dem::Fixed{});
   while (s.time() < t_end * (1 - 1e-12)) s.step();
   WallDrag r;
-  r.k = -s.particles().external_force[0].x() / (3.0 * pi * d * U);
+  r.k = -s.particles().external_force[0].x() / (3.0 * pi * d * U);  // drag along -x in both frames
   r.gradient = s.flow().driving_pressure_gradient().x();
   r.d_over_h = d / h;
   r.cells = nl * nl * nw;
@@ -144,10 +153,10 @@ struct FaxenDrag {
 
 template <class Scheme>
 FaxenDrag faxen_drag(double cells_per_d, double d_over_w, double lateral_over_w = 2.0, double t_end = 0.6,
-                     double dt = 0.01) {
+                     double dt = 0.01, Frame frame = Frame::lab) {
   FaxenDrag r;
-  r.narrow = towed_between_walls<Scheme>(cells_per_d, d_over_w, lateral_over_w, t_end, dt);
-  r.wide = towed_between_walls<Scheme>(cells_per_d, d_over_w, 1.5 * lateral_over_w, t_end, dt);
+  r.narrow = towed_between_walls<Scheme>(cells_per_d, d_over_w, lateral_over_w, t_end, dt, frame);
+  r.wide = towed_between_walls<Scheme>(cells_per_d, d_over_w, 1.5 * lateral_over_w, t_end, dt, frame);
   // K(L) = K + c / L^2 at L and 1.5 L: K = K_wide + (K_wide - K_narrow) / (1.5^2 - 1).
   r.k = r.wide.k + (r.wide.k - r.narrow.k) / 1.25;
   r.faxen = faxen_two_walls(d_over_w);

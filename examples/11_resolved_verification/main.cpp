@@ -20,7 +20,8 @@
 // Usage: example_11_resolved_verification --case faxen|shear|spin|approach
 //        [--scheme all|direct-forcing|fictitious-domain] [--cells-per-diameter N (8)]
 //        [--levels K (3): resolutions N, 1.5 N, 2.25 N ...] [--d-over-w X (0: the list 0.1 ... 0.5)]
-//        [--lateral L (2): lateral periods L and 1.5 L, in W] [--no-plot] --out DIR
+//        [--lateral L (2): lateral periods L and 1.5 L, in W] [--sphere-frame]
+//        [--t-end T] [--dt DT (in W^2 / nu)] [--no-plot] --out DIR
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -41,13 +42,14 @@ struct Options {
   std::string which = "faxen", scheme = "all";
   int cells_per_d = 8, levels = 3;
   double d_over_w = 0.0, lateral = 2.0, t_end = 0.0, dt = 0.0;
+  bool sphere_frame = false;
 };
 
 template <class Scheme>
 void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
   std::vector<double> ratios =
       o.d_over_w > 0.0 ? std::vector<double>{o.d_over_w} : std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5};
-  if (o.which == "approach") ratios = {0.05, 0.1, 0.25, 0.5, 1.0};  // gap / a
+  if (o.which == "approach" && o.d_over_w == 0.0) ratios = {0.05, 0.1, 0.25, 0.5, 1.0};  // gap / a
   if (o.which == "spin") ratios = {0.0};
   for (const bool lubrication : {false, true}) {
     if (lubrication && o.which != "approach") continue;
@@ -59,7 +61,8 @@ void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
         double value = 0.0, reference = 1.0, dh = n;
         if (o.which == "faxen") {
           const FaxenDrag r =
-              faxen_drag<Scheme>(n, dw, o.lateral, o.t_end > 0 ? o.t_end : 0.6, o.dt > 0 ? o.dt : 0.01);
+              faxen_drag<Scheme>(n, dw, o.lateral, o.t_end > 0 ? o.t_end : 0.6, o.dt > 0 ? o.dt : 0.01,
+                                 o.sphere_frame ? Frame::sphere : Frame::lab);
           value = r.k;
           reference = r.faxen;
           dh = r.narrow.d_over_h;
@@ -71,9 +74,21 @@ void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
           value = free_sphere_in_shear<Scheme>(n, dw, o.lateral, 10.0, o.t_end > 0 ? o.t_end : 0.1,
                                                o.dt > 0 ? o.dt : 1e-3)
                       .spin_over_half_shear;
+        } else if (o.which == "approach") {
+          const WallApproach r = approach_wall<Scheme>(n, dw, lubrication, 4.0, 2.0 * o.lateral,
+                                                       o.t_end > 0 ? o.t_end : 0.3, o.dt > 0 ? o.dt : 0.01);
+          value = r.lambda;
+          reference = r.brenner;
+          std::cout << "  gap/a " << dw << (lubrication ? " with" : " without") << " lubrication: lambda "
+                    << r.lambda << " (lubrication " << r.lubrication << "), Brenner " << r.brenner << "\n";
         } else {
-          value = -spun_between_walls<Scheme>(n, dw, o.lateral, o.t_end > 0 ? o.t_end : 0.3,
-                                              o.dt > 0 ? o.dt : 0.01);
+          // Periodic cube, L/a = 6 and 8 at a / h = n / 2, extrapolated to the unbounded fluid
+          // assuming T(L) = T + c (a/L)^3 (as tests/coupling/rotation.test.cpp).
+          const double ac = 0.5 * n;
+          const double t6 = -spun_in_periodic_cell<Scheme>(static_cast<Index>(std::lround(6 * ac)), ac);
+          const double t8 = -spun_in_periodic_cell<Scheme>(static_cast<Index>(std::lround(8 * ac)), ac);
+          value = t8 - (t6 - t8) * 216.0 / (512.0 - 216.0);
+          std::cout << "  a/h " << ac << ": T / 8 pi mu a^3 omega " << t6 << " (L/a = 6), " << t8 << " (8)\n";
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double error = value / reference - 1.0, hh = 1.0 / dh;
@@ -82,7 +97,7 @@ void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
                                  : std::nan("");
         std::cout << o.which << " scheme " << scheme_id << " d/W " << dw << " d/h " << dh << ": value "
                   << value << " reference " << reference << " error " << error << " order " << order << " ("
-                  << wall << " s)\n";
+                  << wall << " s)" << std::endl;
         csv.row({static_cast<double>(scheme_id), dw, dh, value, reference, error, order, wall,
                  lubrication ? 1.0 : 0.0});
         previous_error = error;
@@ -102,18 +117,19 @@ int run(int argc, char** argv) {
       .choice("--scheme", o.scheme, {"all", "direct-forcing", "fictitious-domain"}, "coupling scheme(s)")
       .integer("--cells-per-diameter", o.cells_per_d, "coarsest cells per sphere diameter", 3, 64)
       .integer("--levels", o.levels, "resolutions, each 1.5 times finer", 1, 5)
-      .real("--d-over-w", o.d_over_w, "d / W (0: the list 0.1 ... 0.5)", 0.0, 0.6)
+      .real("--d-over-w", o.d_over_w, "d / W, or gap / a for approach (0: the list)", 0.0, 1.0)
       .real("--lateral", o.lateral, "lateral period / W (faxen: L and 1.5 L)", 0.5, 8.0)
       .real("--t-end", o.t_end, "simulated time in W^2 / nu (0: the case's default)", 0.0, 100.0)
       .real("--dt", o.dt, "time step in W^2 / nu (0: the case's default)", 0.0, 1.0)
+      .flag("--sphere-frame", o.sphere_frame, "faxen: the sphere at rest, walls and stream at -U")
       .flag("--no-plot", no_plot, "skip the PNG")
       .text("--out", out_dir, "output directory");
   args.parse(argc, argv);
   const std::filesystem::path out = out_dir;
   std::filesystem::create_directories(out);
   {
-    io::CsvWriter csv(out / (o.which + ".csv"), {"scheme", "d_over_w", "cells_per_d", "value", "reference",
-                                                 "error", "order", "wall_s"});
+    io::CsvWriter csv(out / (o.which + ".csv"), {"scheme", "parameter", "cells_per_d", "value", "reference",
+                                                 "error", "order", "wall_s", "lubrication"});
     if (o.scheme == "all" || o.scheme == "direct-forcing") run_scheme<coupling::DirectForcing<>>(o, 0, csv);
     if (o.scheme == "all" || o.scheme == "fictitious-domain") {
       run_scheme<coupling::FictitiousDomain<coupling::WithRotation>>(o, 1, csv);
