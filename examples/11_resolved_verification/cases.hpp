@@ -199,26 +199,6 @@ ShearSpin free_sphere_in_shear(double cells_per_d, double d_over_w, double later
   return r;
 }
 
-/// Torque on a held sphere spun at omega = 1 about y midway between two walls (W = 1, at rest),
-/// in units of -8 pi mu a^3 omega; returns T_y / (8 pi mu a^3 omega) (negative: resistive).
-template <class Scheme>
-double spun_between_walls(double cells_per_d, double d_over_w, double lateral_over_w, double t_end,
-                          double dt) {
-  const Index nw = static_cast<Index>(std::lround(cells_per_d / d_over_w));
-  const Index nl = static_cast<Index>(std::lround(lateral_over_w * static_cast<double>(nw)));
-  const double h = 1.0 / static_cast<double>(nw), a = 0.5 * d_over_w;
-  Slot slot(Vec3(nl * h, nl * h, 1.0), {nl, nl, nw});
-  SlotSolver<Scheme> s(slot, rheology::Newtonian({1.0}), {unit_material(1.0)},
-                       stokes_params<Scheme>(dt, false));
-  dem::ParticleSpec sp;
-  sp.position = Vec3(0.5 * nl * h, 0.5 * nl * h, 0.5);
-  sp.radius = a;
-  sp.angular_velocity = Vec3(0, 1, 0);
-  s.add_particle(sp, dem::Fixed{});
-  while (s.time() < t_end * (1 - 1e-12)) s.step();
-  return s.particles().external_torque[0].y() / (8.0 * pi * a * a * a);
-}
-
 // ---- item 4: a sphere approaching a wall (Brenner), with the lubrication correction -----------
 struct WallApproach {
   double lambda = 0.0;       ///< F / (6 pi mu a U), resisting the approach (scheme + lubrication)
@@ -281,6 +261,51 @@ double spun_in_periodic_cell(Index n, double a_cells, double dt = 0.01) {
   s.add_particle(sp, dem::Fixed{});
   while (s.time() < 1.0 - 1e-12) s.step();
   return s.particles().external_torque[0].z() / (8.0 * pi * a * a * a);
+}
+
+// ---- item 5: a neutrally buoyant sphere in plane Poiseuille flow ----------------------------
+struct PoiseuilleSphere {
+  double u_over_umax = 0.0;  ///< the sphere's velocity along the flow / centre-line velocity
+  double faxen = 0.0;        ///< small-sphere Faxen limit 1 - (2y/H)^2 - (d/H)^2 / 3 (upper bound)
+  double lateral = 0.0;      ///< its wall-normal velocity / U_max (migration; ~0 in Stokes flow)
+};
+
+/// A free sphere of the fluid's density (no gravity), diameter d = d_over_h_slot H (H = W = 1),
+/// released at rest with its centre y_over_h H from the mid-plane in the plane Poiseuille flow
+/// u = 4 U_max z (H - z) / H^2 (driven by the mean gradient G = 8 mu U_max / H^2, started from
+/// the profile), U_max = 1e-2 (Re = U_max d / nu <= 5e-3), lateral period 1.5 H; dt <= tau_p / 10
+/// (tau_p = rho_p d^2 / (18 mu), DirectForcing's bound for the held force). Returns its velocity
+/// at t_end against Faxen's small-sphere limit (seed 3.2; shared/reference/wall_corrections.md),
+/// which the walls lower further as d/H grows.
+template <class Scheme>
+PoiseuilleSphere sphere_in_poiseuille(double cells_per_d, double d_over_h_slot, double y_over_h,
+                                      double t_end = 0.06) {
+  const Index nw = static_cast<Index>(std::lround(cells_per_d / d_over_h_slot));
+  const Index nl = static_cast<Index>(std::lround(1.5 * static_cast<double>(nw)));
+  const double h = 1.0 / static_cast<double>(nw), d = d_over_h_slot, umax = 1e-2;
+  const double dt = std::min(0.1 * d * d / 18.0, 0.25 * h / umax);
+  Slot slot(Vec3(nl * h, nl * h, 1.0), {nl, nl, nw});
+  SlotSolver<Scheme> s(slot, rheology::Newtonian({1.0}), {unit_material(1.0)},
+                       stokes_params<Scheme>(dt, false));
+  s.flow().set_drive(cfd::MeanPressureGradient{Vec3(8.0 * umax, 0, 0)});
+  auto& u = s.flow().velocity(0);
+  const auto& g = s.flow().grid();
+  for (Index k = 0; k < u.nz(); ++k)
+    for (Index j = 0; j < u.ny(); ++j)
+      for (Index i = 0; i < u.nx(); ++i) {
+        const double z = g.face_centre(0, i, j, k).z();
+        u(i, j, k) = (z > 0.0 && z < 1.0) ? 4.0 * umax * z * (1.0 - z) : 0.0;
+      }
+  dem::ParticleSpec sp;
+  sp.position = Vec3(0.5 * nl * h, 0.5 * nl * h, 0.5 + y_over_h);
+  sp.radius = 0.5 * d;
+  s.add_particle(sp);
+  while (s.time() < t_end * (1 - 1e-12)) s.step();
+  PoiseuilleSphere r;
+  r.u_over_umax = s.particles().velocity[0].x() / umax;
+  r.lateral = s.particles().velocity[0].z() / umax;
+  r.faxen = 1.0 - 4.0 * y_over_h * y_over_h - d * d / 3.0;
+  return r;
 }
 
 }  // namespace proppant::verification

@@ -9,6 +9,9 @@
 //   --case shear   a free sphere at the centre of a simple shear: its spin against gamma_dot / 2.
 //   --case spin    a held sphere spun at omega in a periodic cube (L/a = 6 and 8, extrapolated
 //                  to the unbounded fluid): torque / 8 pi mu a^3 omega, at a/h = N/2 ...
+//   --case poiseuille  a free neutrally buoyant sphere in plane Poiseuille flow (d/H = 0.2, or
+//                  --d-over-w) at y/H = 0, 0.15, 0.3 from the mid-plane: U/U_max against the
+//                  small-sphere Faxen limit 1 - (2y/H)^2 - (d/H)^2/3 (an upper bound).
 //   --case approach  a held sphere moving towards a wall at gaps 0.05 ... 1 radius, without and
 //                  with the lubrication correction: F / (6 pi mu a U) against Brenner (1961).
 //
@@ -17,7 +20,7 @@
 // and lubrication flag; scheme 0 = DirectForcing, 1 = FictitiousDomain<WithRotation>,
 // 2 = FictitiousDomain<WithoutRotation>) and <case>.png.
 //
-// Usage: example_11_resolved_verification --case faxen|shear|spin|approach
+// Usage: example_11_resolved_verification --case faxen|shear|spin|approach|poiseuille
 //        [--scheme all|direct-forcing|fictitious-domain] [--cells-per-diameter N (8)]
 //        [--levels K (3): resolutions N, 1.5 N, 2.25 N ...] [--d-over-w X (0: the list 0.1 ... 0.5)]
 //        [--lateral L (2): lateral periods L and 1.5 L, in W] [--sphere-frame]
@@ -51,6 +54,7 @@ void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
       o.d_over_w > 0.0 ? std::vector<double>{o.d_over_w} : std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5};
   if (o.which == "approach" && o.d_over_w == 0.0) ratios = {0.05, 0.1, 0.25, 0.5, 1.0};  // gap / a
   if (o.which == "spin") ratios = {0.0};
+  if (o.which == "poiseuille") ratios = {0.0, 0.15, 0.3};  // y / H
   for (const bool lubrication : {false, true}) {
     if (lubrication && o.which != "approach") continue;
     for (const double dw : ratios) {
@@ -74,6 +78,15 @@ void run_scheme(const Options& o, int scheme_id, io::CsvWriter& csv) {
           value = free_sphere_in_shear<Scheme>(n, dw, o.lateral, 10.0, o.t_end > 0 ? o.t_end : 0.1,
                                                o.dt > 0 ? o.dt : 1e-3)
                       .spin_over_half_shear;
+        } else if (o.which == "poiseuille") {
+          // d/H = 0.2 (or --d-over-w), centre offsets y/H = 0, 0.15, 0.3 (the parameter column)
+          const double dh_slot = o.d_over_w > 0.0 ? o.d_over_w : 0.2;
+          const PoiseuilleSphere r =
+              sphere_in_poiseuille<Scheme>(n, dh_slot, dw, o.t_end > 0 ? o.t_end : 0.06);
+          value = r.u_over_umax;
+          reference = r.faxen;
+          std::cout << "  d/H " << dh_slot << ", y/H " << dw << ": U/U_max " << r.u_over_umax
+                    << ", Faxen bound " << r.faxen << ", lateral " << r.lateral << "\n";
         } else if (o.which == "approach") {
           const WallApproach r = approach_wall<Scheme>(n, dw, lubrication, 4.0, 2.0 * o.lateral,
                                                        o.t_end > 0 ? o.t_end : 0.3, o.dt > 0 ? o.dt : 0.01);
@@ -113,7 +126,7 @@ int run(int argc, char** argv) {
   bool no_plot = false;
   proppant::examples::Args args("example_11_resolved_verification",
                                 "Stokes verification of the resolved coupling: Faxen's walls, rotation");
-  args.choice("--case", o.which, {"faxen", "shear", "spin", "approach"}, "verification case")
+  args.choice("--case", o.which, {"faxen", "shear", "spin", "approach", "poiseuille"}, "verification case")
       .choice("--scheme", o.scheme, {"all", "direct-forcing", "fictitious-domain"}, "coupling scheme(s)")
       .integer("--cells-per-diameter", o.cells_per_d, "coarsest cells per sphere diameter", 3, 64)
       .integer("--levels", o.levels, "resolutions, each 1.5 times finer", 1, 5)

@@ -16,6 +16,7 @@ labels = {
     "shear": ("d / W", "omega / (gamma_dot / 2)", "gamma_dot / 2"),
     "spin": ("-", "|T| / (8 pi mu a^3 omega)", "8 pi mu a^3 omega"),
     "approach": ("gap / a", "F / (6 pi mu a U)", "Brenner (1961)"),
+    "poiseuille": ("y / H", "U / U_max", "Faxen, small sphere (upper bound)"),
 }
 for case, (xl, yl, ref_label) in labels.items():
     path = os.path.join(out, case + ".csv")
@@ -37,7 +38,7 @@ for case, (xl, yl, ref_label) in labels.items():
             sel = [r for r in rows if r["scheme"] == s and r["parameter"] == dw and r["error"] != 0.0
                    and int(r["lubrication"]) == 0]
             ax[1].loglog([1.0 / r["cells_per_d"] for r in sel], [abs(r["error"]) for r in sel], "o-",
-                         label="%s, d/W = %.2f" % (names[s], dw))
+                         label="%s, %s = %.2f" % (names[s], xl, dw))
     if case == "approach":
         ax[0].set_xscale("log")
         ax[0].set_yscale("log")
