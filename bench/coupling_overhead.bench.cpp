@@ -4,6 +4,12 @@
 //  - one sphere at 16 cells per diameter in a 48^3 periodic box.
 // Target (issue 11): coupled / bare <= 1.3 (1000 particles, 4 cells/D) and <= 1.5 (one sphere,
 // 16 cells/D). Read the ratio of the reported times per step on the same run.
+// Two bare baselines: `bare` is the driven flow alone, whose v and w stay exactly zero, so the
+// flow engine skips their momentum solves (dormant components, cfd/incompressible_flow.hpp);
+// `bare_3d` seeds v = w = 1e-12 m/s at one face so that all three components are solved, as
+// they are in every coupled step (the particles stir all three). bare_3d is the fluid step the
+// coupling wraps; the ratio against `bare` also charges the coupling with the two extra
+// momentum solves the particles cause.
 #include <benchmark/benchmark.h>
 
 #include "proppant/coupling.hpp"
@@ -69,15 +75,23 @@ void coupled(benchmark::State& state, bool slot) {
   state.SetItemsProcessed(state.iterations() * s.geometry().grid().cell_count());
 }
 
-void bare(benchmark::State& state, bool slot) {
+void bare_flow(benchmark::State& state, bool slot, bool all_components) {
   const geometry::Box box = slot ? slot_box() : cube_box();
   cfd::FlowParams p;
   cfd::IncompressibleFlow flow(box.grid(), box.boundary(), rheology::Newtonian({1e-3}), p);
   flow.set_drive(cfd::MeanPressureGradient{Vec3(100.0, 0.0, 0.0)});
+  if (all_components) {
+    const Index q = box.grid().make_field().linear(5, 5, 5);
+    flow.velocity(1)[q] = 1e-12;
+    flow.velocity(2)[q] = 1e-12;
+  }
   flow.step(20 * 2e-7);
   for (auto _ : state) flow.step(20 * 2e-7);
   state.SetItemsProcessed(state.iterations() * box.grid().cell_count());
 }
+
+void bare(benchmark::State& state, bool slot) { bare_flow(state, slot, false); }
+void bare_3d(benchmark::State& state, bool slot) { bare_flow(state, slot, true); }
 
 using FD = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin,
                           coupling::FictitiousDomain<coupling::WithRotation>, geometry::Box>;
@@ -87,6 +101,7 @@ void coupled_df(benchmark::State& state, bool slot) { coupled<DF>(state, slot); 
 }  // namespace
 
 BENCHMARK_CAPTURE(bare, slot_4cpd, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(bare_3d, slot_4cpd, true)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(coupled_fd, fictitious_domain_slot_1000_at_4cpd, true)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
@@ -94,6 +109,7 @@ BENCHMARK_CAPTURE(coupled_df, direct_forcing_slot_1000_at_4cpd, true)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(bare, cube_16cpd, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(bare_3d, cube_16cpd, false)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(coupled_fd, fictitious_domain_one_sphere_at_16cpd, false)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();

@@ -31,7 +31,8 @@
 // its peak: ten Cate's curves were not available as data.
 //
 // Usage: example_06_settling_sphere --case E1|E2|E3|E4 [--cells-per-diameter N (16)]
-//        [--scheme fictitious-domain|direct-forcing] [--t-end T (1.2 s)] [--no-plot] --out DIR
+//        [--scheme fictitious-domain|direct-forcing] [--t-end T (1.2 s)] [--threads N (1)] [--no-plot]
+//        --out DIR
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,7 +64,7 @@ TenCateCase ten_cate(const std::string& name) {
 
 template <class Scheme>
 int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::filesystem::path& out,
-             bool plot) {
+             bool plot, int threads) {
   constexpr double tau_p_fraction = 0.1;
   using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, Scheme, geometry::Box>;
   const double d = 0.015, h = d / cells_per_d;
@@ -74,6 +75,7 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
                      {geometry::BoxAxis::walls, geometry::BoxAxis::walls, geometry::BoxAxis::walls}});
   typename Solver::Params p;
   p.flow.density = tc.fluid_density;
+  p.flow.threads = threads;  // the flow's loops and FFTs (FlowParams::threads)
   // The sphere moves at most a quarter cell per step, and the step resolves the particle's
   // response time tau_p = rho_p D^2 / (18 mu) (the fluid force is held one step behind the
   // particle: explicit coupling, stable and smooth for dt <~ tau_p / 10).
@@ -120,7 +122,7 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
 
 int run(int argc, char** argv) {
   std::string which = "E1", scheme = "direct-forcing", out_dir = ".";
-  int cells_per_d = 16;
+  int cells_per_d = 16, threads = 1;
   double t_end = 1.2;
   bool no_plot = false;
   proppant::examples::Args args("example_06_settling_sphere",
@@ -129,6 +131,7 @@ int run(int argc, char** argv) {
       .integer("--cells-per-diameter", cells_per_d, "cells per sphere diameter", 4, 64)
       .choice("--scheme", scheme, {"fictitious-domain", "direct-forcing"}, "coupling scheme")
       .real("--t-end", t_end, "simulated time [s]", 0.0, 10.0)
+      .integer("--threads", threads, "threads of the flow engine (OpenMP)", 1, 256)
       .flag("--no-plot", no_plot, "skip the PNG")
       .text("--out", out_dir, "output directory");
   args.parse(argc, argv);
@@ -136,9 +139,9 @@ int run(int argc, char** argv) {
   std::filesystem::create_directories(out);
   const TenCateCase tc = ten_cate(which);
   if (scheme == "fictitious-domain")
-    return simulate<coupling::FictitiousDomain<coupling::WithRotation>>(tc, cells_per_d, t_end, out,
-                                                                        !no_plot);
-  return simulate<coupling::DirectForcing<>>(tc, cells_per_d, t_end, out, !no_plot);
+    return simulate<coupling::FictitiousDomain<coupling::WithRotation>>(tc, cells_per_d, t_end, out, !no_plot,
+                                                                        threads);
+  return simulate<coupling::DirectForcing<>>(tc, cells_per_d, t_end, out, !no_plot, threads);
 }
 }  // namespace
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// Umbrella header of the solver layer: ResolvedSolver, its approved combinations and observers.
+#include "proppant/solver/checkpoint.hpp"
 #include "proppant/solver/combinations.hpp"
 #include "proppant/solver/csv_series.hpp"
 #include "proppant/solver/observer.hpp"

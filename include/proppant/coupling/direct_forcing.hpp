@@ -110,11 +110,18 @@ struct DirectForcing final {
         markers_.push_back({i, l, X, v + w.cross(arm), shell.marker_volume});
       }
     }
+    // Kernel weights of every marker and component, once per step for the 2 N_s + 1 sweeps.
+    stencils_.resize(3 * markers_.size());
+    for (std::size_t k = 0; k < markers_.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        stencils_[3 * k + static_cast<std::size_t>(c)] =
+            detail::make_stencil<Kernel>(g, periodic_, c, markers_[k].X);
     // The forcing carried from the previous step enters the predictor as a body force (inside
     // the Crank-Nicolson solve, so that it is diffused with the flow); the N_s direct passes
     // then correct the slip left on this step's u* and are added to the carried forcing.
     for (int c = 0; c < 3; ++c) flow.body_force(c).fill(0.0);
-    for (const Marker& mk : markers_) spread_force(flow, mk, rho * next[mk.particle].forcing[mk.index]);
+    for (std::size_t k = 0; k < markers_.size(); ++k)
+      spread_force(flow, k, rho * next[markers_[k].particle].forcing[markers_[k].index]);
     flow.step(dt, [&](Flow& f, double step) {
       slip_.assign(markers_.size(), Vec3::Zero());
       for (int m = 0; m < params_.forcing_iterations; ++m) {
@@ -124,15 +131,15 @@ struct DirectForcing final {
           for (int c = 0; c < 3; ++c) {
             double ul = 0.0;
             const auto& u = f.velocity(c);
-            detail::for_stencil<Kernel>(g, periodic_, c, mk.X,
-                                        [&](Index q, double wt, bool) { ul += wt * u[q]; });
+            detail::visit_stencil<Kernel>(g, stencils_[3 * k + static_cast<std::size_t>(c)],
+                                          [&](Index q, double wt, bool) { ul += wt * u[q]; });
             slip_[k][c] = (mk.target[c] - ul) / step;
           }
         }
         for (std::size_t k = 0; k < markers_.size(); ++k) {
           const Marker& mk = markers_[k];
           next[mk.particle].delta[mk.index] += slip_[k];
-          spread(f, mk, step * slip_[k]);
+          spread(f, k, step * slip_[k]);
         }
       }
     });
@@ -173,6 +180,11 @@ struct DirectForcing final {
     return s ? s->inner_lin : Vec3::Zero();
   }
 
+  /// Hash of the parameters (and kernel) a checkpoint's carried state belongs to.
+  std::uint64_t configuration_digest() const {
+    return io::digest_of(params_.retraction, params_.forcing_iterations, params_.fraction.subdivision_levels,
+                         Kernel::half_width);
+  }
   void save(io::BinaryOut& out) const {
     out << static_cast<std::uint64_t>(states_.size());
     for (const auto& s : states_) {
@@ -227,27 +239,30 @@ struct DirectForcing final {
 
   /// Add the velocity increment du [m/s] of one marker to the field: u(x) += du delta_h Delta V.
   template <class Flow>
-  void spread(Flow& f, const Marker& mk, const Vec3& du) const {
+  void spread(Flow& f, std::size_t k, const Vec3& du) const {
     spread_into(
-        f, mk, du, [&](int c) -> auto& { return f.velocity(c); });
+        f, k, du, [&](int c) -> auto& { return f.velocity(c); });
   }
   /// Add the force density of one marker's forcing fl [m/s^2 * kg/m^3] to the body force.
   template <class Flow>
-  void spread_force(Flow& f, const Marker& mk, const Vec3& fl) const {
+  void spread_force(Flow& f, std::size_t k, const Vec3& fl) const {
     spread_into(
-        f, mk, fl, [&](int c) -> auto& { return f.body_force(c); });
+        f, k, fl, [&](int c) -> auto& { return f.body_force(c); });
   }
+  /// Marker k's increment through its cached stencils (stencils_, built this step).
   template <class Flow, class Target>
-  void spread_into(Flow& f, const Marker& mk, const Vec3& du, Target&& target) const {
+  void spread_into(Flow& f, std::size_t k, const Vec3& du, Target&& target) const {
     const auto& g = f.grid();
+    const Marker& mk = markers_[k];
     const double scale = mk.volume / (g.spacing(0) * g.spacing(1) * g.spacing(2));
     for (int c = 0; c < 3; ++c) {
       if (du[c] == 0.0) continue;
       auto& u = target(c);
       const double d = du[c] * scale;
-      detail::for_stencil<Kernel>(g, periodic_, c, mk.X, [&](Index q, double wt, bool write) {
-        if (write) u[q] += d * wt;
-      });
+      detail::visit_stencil<Kernel>(g, stencils_[3 * k + static_cast<std::size_t>(c)],
+                                    [&](Index q, double wt, bool write) {
+                                      if (write) u[q] += d * wt;
+                                    });
     }
   }
 
@@ -288,6 +303,7 @@ struct DirectForcing final {
   Params params_;
   std::optional<SolidFraction> fraction_;
   std::vector<Marker> markers_;
+  std::vector<detail::Stencil<Kernel>> stencils_;  // per marker and component, this step's
   std::vector<Vec3> slip_;
   std::array<bool, 3> periodic_{};
   std::deque<std::pair<double, MarkerShell>> shells_;  // stable references

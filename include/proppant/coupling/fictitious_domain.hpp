@@ -99,7 +99,7 @@ struct FictitiousDomain final {
     first_lin_.assign(n, Vec3::Zero());
     first_ang_.assign(n, Vec3::Zero());
     for (std::size_t i = 0; i < n; ++i) {
-      fraction_->cover(p.position[i], p.radius[i], covers_[i]);  // (i)
+      fraction_->cover(p.position[i], p.radius[i], covers_[i], false);  // (i), velocity locations only
       if (previous_inner(p.id[i])) continue;
       for (int c = 0; c < 3; ++c)
         for (const auto& e : covers_[i].at[static_cast<std::size_t>(c)]) {
@@ -150,9 +150,15 @@ struct FictitiousDomain final {
     return p ? p->first : Vec3::Zero();
   }
 
-  /// The covers of the last step, per particle index (for observers and tests).
+  /// The covers of the last step, per particle index (for observers and tests): the three
+  /// velocity locations (the cell-centre list is left empty: the scheme does not use it).
   const std::vector<SphereCover>& covers() const { return covers_; }
 
+  /// Hash of the parameters a checkpoint's carried state belongs to.
+  std::uint64_t configuration_digest() const {
+    return io::digest_of(params_.fraction.subdivision_levels, static_cast<int>(params_.imposition),
+                         params_.constraint_iterations);
+  }
   void save(io::BinaryOut& out) const {
     out << static_cast<std::uint64_t>(inner_id_.size());
     for (std::size_t k = 0; k < inner_id_.size(); ++k) {

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "proppant/cfd/mac_grid.hpp"
@@ -94,8 +95,9 @@ class SolidFraction {
                       "(0, 1)");
     }
     out.clear();
+    const bool lattice = prepare_leaves(centre, radius);
     for (int loc = 0; loc < (cell_centres ? 4 : 3); ++loc)
-      cover_location(centre, radius, loc, out.at[static_cast<std::size_t>(loc)]);
+      cover_location(centre, radius, loc, out.at[static_cast<std::size_t>(loc)], lattice);
   }
 
   /// Add the covered fractions of `cover` to the per-location fields (staggered layout),
@@ -112,7 +114,56 @@ class SolidFraction {
   }
 
  private:
-  void cover_location(const Vec3& c, double r, int loc, std::vector<CoverEntry>& out) const {
+  // The shared half-cell lattice. With subdivision_levels L >= 1 the octree of a cut control
+  // volume first splits it into 8 half-cell boxes, and the half-cell boxes of all four
+  // locations are boxes of one lattice of edge h / 2 anchored at the grid origin (the face
+  // control volumes are shifted by h / 2 = one lattice step). Each half-cell box's volume (its
+  // own octree, L - 1 further levels and the r / 4 leaf rule, as before) is computed once per
+  // sphere and shared by the control volumes of the four locations that contain it, instead
+  // of once per location: the same octree, grouped differently (equal up to rounding).
+  // Evaluated lazily (NaN until needed) over the sphere's bounding box.
+  bool prepare_leaves(const Vec3& c, double r) const {
+    if (params_.subdivision_levels < 1) return false;
+    std::size_t count = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double s = 0.5 * h_[a];
+      leaf_lo_[a] = static_cast<Index>(std::floor((c[a] - r - grid_.origin()[a]) / s)) - 1;
+      const Index hi = static_cast<Index>(std::floor((c[a] + r - grid_.origin()[a]) / s)) + 1;
+      leaf_n_[a] = hi - leaf_lo_[a] + 1;
+      count *= static_cast<std::size_t>(leaf_n_[a]);
+    }
+    if (count > (std::size_t{1} << 24)) return false;
+    leaf_.assign(count, std::numeric_limits<double>::quiet_NaN());
+    return true;
+  }
+
+  // Volume of the half-cell box (m0, m1, m2) (absolute lattice indices) inside the sphere.
+  double leaf(const Vec3& c, double r, Index m0, Index m1, Index m2) const {
+    const Index i0 = m0 - leaf_lo_[0], i1 = m1 - leaf_lo_[1], i2 = m2 - leaf_lo_[2];
+    if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= leaf_n_[0] || i1 >= leaf_n_[1] || i2 >= leaf_n_[2]) return 0.0;
+    double& v = leaf_[static_cast<std::size_t>(i0 + leaf_n_[0] * (i1 + leaf_n_[1] * i2))];
+    if (std::isnan(v)) {
+      const Vec3& o = grid_.origin();
+      Vec3 a, b;
+      const Index m[3] = {m0, m1, m2};
+      for (int d = 0; d < 3; ++d) {
+        a[d] = o[d] + static_cast<double>(m[d]) * 0.5 * h_[d];
+        b[d] = o[d] + static_cast<double>(m[d] + 1) * 0.5 * h_[d];
+      }
+      v = detail::sphere_box_volume(c, r, a, b, params_.subdivision_levels - 1);
+    }
+    return v;
+  }
+
+  // A cut control volume whose first half-cell box is (m0, m1, m2): the sum of its 8, in the
+  // octree's order.
+  double lattice_volume(const Vec3& c, double r, Index m0, Index m1, Index m2) const {
+    double v = 0.0;
+    for (int o = 0; o < 8; ++o) v += leaf(c, r, m0 + (o & 1), m1 + ((o >> 1) & 1), m2 + ((o >> 2) & 1));
+    return v;
+  }
+
+  void cover_location(const Vec3& c, double r, int loc, std::vector<CoverEntry>& out, bool lattice) const {
     const Vec3& o = grid_.origin();
     std::array<Index, 3> lo{}, hi{};
     Vec3 shift = Vec3::Zero();  // control-volume centre offset from the cell centre, in cells
@@ -137,7 +188,21 @@ class SolidFraction {
             a[d] = o[d] + (idx[d] + shift[d]) * h_[d];
             b[d] = a[d] + h_[d];
           }
-          const double v = detail::sphere_box_volume(c, r, a, b, params_.subdivision_levels);
+          double v = 0.0;
+          if (lattice) {
+            double near2 = 0.0, far2 = 0.0;
+            detail::box_distance_range(c, a, b, near2, far2);
+            if (near2 >= r * r) continue;
+            if (far2 <= r * r) {
+              v = (b[0] - a[0]) * (b[1] - a[1]) * (b[2] - a[2]);
+            } else {
+              // First half-cell box of the control volume (the face locations are shifted by one).
+              v = lattice_volume(c, r, 2 * i - (loc == 0 ? 1 : 0), 2 * j - (loc == 1 ? 1 : 0),
+                                 2 * k - (loc == 2 ? 1 : 0));
+            }
+          } else {
+            v = detail::sphere_box_volume(c, r, a, b, params_.subdivision_levels);
+          }
           if (v <= 0.0) continue;
           const double frac = std::min(1.0, v / (h_[0] * h_[1] * h_[2]));
           out.push_back({linear(ii, jj, kk), frac, 0.5 * (a + b) - c});
@@ -163,6 +228,9 @@ class SolidFraction {
   Params params_;
   std::array<double, 3> h_{};
   Index sx_ = 0, sxy_ = 0;
+  // Scratch of the leaf lattice (cover() is const but not thread-safe: one SolidFraction per thread).
+  mutable std::vector<double> leaf_;
+  mutable std::array<Index, 3> leaf_lo_{}, leaf_n_{};
 };
 
 }  // namespace proppant::coupling

@@ -21,14 +21,19 @@
 /// The DEM step: the configured Params::dem.time_step is the largest dt_DEM; each step sets
 /// dt_DEM = dt / N (dem::Simulation::set_time_step), and the external force set by the
 /// hand-over acts at both kicks of the next sub-steps (the DEM's coupling contract).
-/// Interim, until the remaining engine hooks are on main (docs/coupling.md):
-///   - lubrication is evaluated once per fluid step (held over the sub-steps), not every
-///     sub-step (pairs from a cell list, O(N));
-///   - no checkpoint of the coupled state (the flow engine has no save/load on main yet).
+/// Checkpoint: save(file) / load(file) hold the whole coupled state (flow, DEM with its RNG,
+/// the scheme's carried state, the coupled clock; solver/detail/solver_checkpoint.hpp); a
+/// loaded solver continues bitwise as the saved run would have. solver/checkpoint.hpp is the
+/// observer that writes one every k steps.
+/// Interim, until the remaining engine hooks are on main (docs/coupling.md): lubrication is
+/// evaluated once per fluid step (held over the sub-steps), not every sub-step (pairs from a
+/// cell list, O(N)).
 /// Units: SI.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -44,6 +49,7 @@
 #include "proppant/geometry/geometry.hpp"
 #include "proppant/solver/detail/lubrication_pairs.hpp"
 #include "proppant/solver/detail/role_checks.hpp"
+#include "proppant/solver/detail/solver_checkpoint.hpp"
 #include "proppant/solver/observer.hpp"
 
 namespace proppant {
@@ -126,6 +132,19 @@ class ResolvedSolver<R, L, C, G> {
   Index add_particle(const dem::ParticleSpec& s, Motion motion = {}) {
     return dem_.add_particle(s, motion);
   }
+
+  // ---- checkpoint (solver/detail/solver_checkpoint.hpp) -------------------------------------
+  /// What a checkpoint's header names: the composed solver.
+  static std::string checkpoint_kind() { return "proppant::" + name(); }
+  /// Hash of the configuration (both engines', the scheme's, the interval's, the lubrication's
+  /// parameters) a checkpoint must have been written with.
+  std::uint64_t configuration_digest() const { return solver::detail::SolverCheckpoint::digest(*this); }
+  /// Write the whole coupled state to `file` (to file.tmp, renamed into place when complete).
+  void save(const std::filesystem::path& file) const { solver::detail::SolverCheckpoint::save(*this, file); }
+  /// Replace the whole coupled state by `file`'s: the next step() is bitwise the step the saved
+  /// run would have taken. Throws IoError (state unchanged) when the file is missing, truncated,
+  /// corrupted, or was written by another composition or configuration.
+  void load(const std::filesystem::path& file) { solver::detail::SolverCheckpoint::load(*this, file); }
 
   // ---- stepping -----------------------------------------------------------------------------
   /// One coupled step; returns the fluid step dt [s].
@@ -210,6 +229,8 @@ class ResolvedSolver<R, L, C, G> {
         }
     }
   }
+
+  friend struct solver::detail::SolverCheckpoint;
 
   G geometry_;
   Params params_;

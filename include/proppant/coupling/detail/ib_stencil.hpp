@@ -18,15 +18,25 @@
 
 namespace proppant::coupling::detail {
 
-/// Visit the stencil of point x for component c: f(linear index, weight, writable).
-template <class Kernel, class F>
-void for_stencil(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, int c, const Vec3& x, F&& f) {
-  constexpr int width = static_cast<int>(2.0 * Kernel::half_width) + 1;
+/// The tensor-product stencil of one point for one component: per axis the indices, weights
+/// and writability of the faces it reaches (the 1D factors of the kernel).
+template <class Kernel>
+struct Stencil {
+  static constexpr int width = static_cast<int>(2.0 * Kernel::half_width) + 1;
   std::array<std::array<Index, width>, 3> idx{};
   std::array<std::array<double, width>, 3> w{};
   std::array<std::array<bool, width>, 3> writable{};
   std::array<int, 3> count{};
+};
+
+/// The stencil of point x for component c (kernel weights evaluated once, for reuse).
+template <class Kernel>
+Stencil<Kernel> make_stencil(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, int c,
+                             const Vec3& x) {
+  constexpr int width = Stencil<Kernel>::width;
+  Stencil<Kernel> st;
   for (int a = 0; a < 3; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
     const double h = g.spacing(a);
     const double s = (a == c) ? 0.0 : 0.5;
     const double xi = (x[a] - g.origin()[a]) / h - s;
@@ -38,7 +48,7 @@ void for_stencil(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, int
       if (wt <= 0.0) continue;
       Index jj = j;
       bool write = true;
-      if (periodic[static_cast<std::size_t>(a)]) {
+      if (periodic[ua]) {
         jj = ((j % n) + n) % n;
       } else if (a == c) {
         if (j < 0 || j > n) continue;
@@ -46,22 +56,35 @@ void for_stencil(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, int
       } else {
         if (j < 0 || j > n - 1) continue;
       }
-      idx[static_cast<std::size_t>(a)][static_cast<std::size_t>(m)] = jj;
-      w[static_cast<std::size_t>(a)][static_cast<std::size_t>(m)] = wt;
-      writable[static_cast<std::size_t>(a)][static_cast<std::size_t>(m)] = write;
+      st.idx[ua][static_cast<std::size_t>(m)] = jj;
+      st.w[ua][static_cast<std::size_t>(m)] = wt;
+      st.writable[ua][static_cast<std::size_t>(m)] = write;
       ++m;
     }
-    count[static_cast<std::size_t>(a)] = m;
+    st.count[ua] = m;
   }
+  return st;
+}
+
+/// Visit a stencil: f(linear index, weight, writable), x fastest.
+template <class Kernel, class F>
+void visit_stencil(const cfd::MacGrid& g, const Stencil<Kernel>& st, F&& f) {
   const Index sx = g.cells(0) + 3, sxy = sx * (g.cells(1) + 3);
-  for (int k = 0; k < count[2]; ++k)
-    for (int j = 0; j < count[1]; ++j)
-      for (int i = 0; i < count[0]; ++i) {
+  for (int k = 0; k < st.count[2]; ++k)
+    for (int j = 0; j < st.count[1]; ++j)
+      for (int i = 0; i < st.count[0]; ++i) {
         const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j),
                    uk = static_cast<std::size_t>(k);
-        const Index q = (idx[0][ui] + 1) + sx * (idx[1][uj] + 1) + sxy * (idx[2][uk] + 1);
-        f(q, w[0][ui] * w[1][uj] * w[2][uk], writable[0][ui] && writable[1][uj] && writable[2][uk]);
+        const Index q = (st.idx[0][ui] + 1) + sx * (st.idx[1][uj] + 1) + sxy * (st.idx[2][uk] + 1);
+        f(q, st.w[0][ui] * st.w[1][uj] * st.w[2][uk],
+          st.writable[0][ui] && st.writable[1][uj] && st.writable[2][uk]);
       }
+}
+
+/// Visit the stencil of point x for component c: f(linear index, weight, writable).
+template <class Kernel, class F>
+void for_stencil(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, int c, const Vec3& x, F&& f) {
+  visit_stencil<Kernel>(g, make_stencil<Kernel>(g, periodic, c, x), f);
 }
 
 }  // namespace proppant::coupling::detail

@@ -86,6 +86,35 @@ inline void box_distance_range(const Vec3& c, const Vec3& lo, const Vec3& hi, do
   }
 }
 
+/// Volume of a leaf box [lo, hi] the sphere's surface crosses, by its tangent plane [m^3].
+inline double cut_leaf_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) {
+  const Vec3 e = hi - lo;
+  // Tangent plane at the surface point nearest the leaf centre: n . x <= n . c + r.
+  const Vec3 m = 0.5 * (lo + hi);
+  Vec3 n = m - c;
+  const double len = n.norm();
+  if (len <= 0.0) return e[0] * e[1] * e[2];  // unreachable: a leaf holding the centre lies inside
+  n /= len;
+  // The sphere falls below its tangent plane by rho^2 / 2r at lateral distance rho; its mean
+  // over a leaf face of edge s centred on the foot point is s^2 / 12 r: shift the plane by that.
+  const double s2 = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) / 3.0;
+  return box_below_plane(lo, hi, n, n.dot(c) + r - s2 / (12.0 * r));
+}
+
+/// Volume of a leaf box inside the sphere: exact when wholly inside or outside, else
+/// cut_leaf_volume [m^3].
+inline double leaf_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) {
+  double near2 = 0.0, far2 = 0.0;
+  box_distance_range(c, lo, hi, near2, far2);
+  const double r2 = r * r;
+  if (near2 >= r2) return 0.0;
+  if (far2 <= r2) {
+    const Vec3 e = hi - lo;
+    return e[0] * e[1] * e[2];
+  }
+  return cut_leaf_volume(c, r, lo, hi);
+}
+
 /// Volume of the box [lo, hi] inside the sphere (c, r) by the adaptive octree [m^3].
 inline double sphere_box_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi, int levels) {
   double near2 = 0.0, far2 = 0.0;
@@ -94,19 +123,10 @@ inline double sphere_box_volume(const Vec3& c, double r, const Vec3& lo, const V
   if (near2 >= r2) return 0.0;
   const Vec3 e = hi - lo;
   if (far2 <= r2) return e[0] * e[1] * e[2];
-  // A leaf must also be small against the sphere, or its tangent plane means nothing.
-  if (levels <= 0 && e.maxCoeff() <= 0.25 * r) {
-    // Tangent plane at the surface point nearest the leaf centre: n . x <= n . c + r.
-    const Vec3 m = 0.5 * (lo + hi);
-    Vec3 n = m - c;
-    const double len = n.norm();
-    if (len <= 0.0) return e[0] * e[1] * e[2];  // unreachable: a leaf holding the centre lies inside
-    n /= len;
-    // The sphere falls below its tangent plane by rho^2 / 2r at lateral distance rho; its mean
-    // over a leaf face of edge s centred on the foot point is s^2 / 12 r: shift the plane by that.
-    const double s2 = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) / 3.0;
-    return box_below_plane(lo, hi, n, n.dot(c) + r - s2 / (12.0 * r));
-  }
+  // A leaf must also be small against the sphere, or its tangent plane means nothing. The
+  // relative margin makes an edge of exactly r / 4 (r = 2 h at level 1) split one level more
+  // whatever the rounding of the box corners (it used to depend on it, box by box).
+  if (levels <= 0 && e.maxCoeff() <= 0.25 * r * (1.0 - 1e-9)) return cut_leaf_volume(c, r, lo, hi);
   const Vec3 mid = 0.5 * (lo + hi);
   double v = 0.0;
   for (int o = 0; o < 8; ++o) {
