@@ -56,6 +56,23 @@ if(OpenMP_CXX_FOUND AND PROPPANT_FFTW3_OMP_LIBRARY)
   target_compile_definitions(proppant_openmp INTERFACE PROPPANT_FFTW_THREADS)
 endif()
 
+# MPI for sweeps of independent cases (proppant/io/mpi_sweep.hpp), optional: an opt-in target,
+# never exported, like proppant_openmp. A user links MPI and defines PROPPANT_HAVE_MPI.
+option(PROPPANT_WITH_MPI "Build the MPI sweep driver and tests where MPI is found" ON)
+if(PROPPANT_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  add_library(proppant_mpi INTERFACE)
+  add_library(proppant::mpi ALIAS proppant_mpi)
+  target_link_libraries(proppant_mpi INTERFACE MPI::MPI_CXX)
+  target_compile_definitions(proppant_mpi INTERFACE PROPPANT_HAVE_MPI)
+  message(STATUS "proppant: MPI ${MPI_CXX_VERSION} found (proppant::mpi); mpiexec: ${MPIEXEC_EXECUTABLE}")
+else()
+  message(STATUS "proppant: MPI not found (or PROPPANT_WITH_MPI=OFF): sweeps run serially or in processes")
+endif()
+
 # Warnings (as errors) and sanitizers for our own targets only; never exported.
 add_library(proppant_warnings INTERFACE)
 target_compile_options(proppant_warnings INTERFACE
