@@ -46,6 +46,18 @@ proppant_sweep_run("serial" sweep_serial serial $<TARGET_FILE:sweep_driver>)
 proppant_sweep_run("2 processes" sweep_procs2 procs2 $<TARGET_FILE:sweep_driver> --jobs 2)
 proppant_sweep_run("3 processes" sweep_procs3 procs3 $<TARGET_FILE:sweep_driver> --jobs 3)
 
+# Two sweeps in one program (an example's --all): each worker runs its share of the right one.
+add_test(NAME "io: sweep, 2 sweeps serial" COMMAND sweep_driver ${_toy} --sweeps 2 --out ${_d}/two1)
+add_test(NAME "io: sweep, 2 sweeps in 2 processes" COMMAND sweep_driver ${_toy} --sweeps 2 --jobs 2 --out ${_d}/two2)
+set_tests_properties("io: sweep, 2 sweeps serial" PROPERTIES FIXTURES_SETUP sweep_two1)
+set_tests_properties("io: sweep, 2 sweeps in 2 processes" PROPERTIES FIXTURES_SETUP sweep_two2)
+foreach(_s 0 1)
+  add_test(NAME "io: sweep, 2 sweeps in 2 processes: sweep ${_s} CSV is byte-identical to the serial CSV"
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${_d}/two1/sweep_${_s}.csv ${_d}/two2/sweep_${_s}.csv)
+  set_tests_properties("io: sweep, 2 sweeps in 2 processes: sweep ${_s} CSV is byte-identical to the serial CSV"
+                       PROPERTIES FIXTURES_REQUIRED "sweep_two1;sweep_two2")
+endforeach()
+
 # Case 5 throws: listed with its index and message, its row missing (1 header + 23 rows), status 1.
 foreach(_jobs 1 2)
   proppant_sweep_check("failing case is reported (${_jobs} processes)" nonzero "case 5: toy case: c out of range"
@@ -53,6 +65,12 @@ foreach(_jobs 1 2)
                        CSV ${_d}/fail${_jobs}/sweep.csv 24
                        CMD $<TARGET_FILE:sweep_driver> ${_toy} --jobs ${_jobs} --fail-case 5 --out ${_d}/fail${_jobs})
 endforeach()
+# Case 5 kills worker 1 of 2 (cases 1, 3, 5, ...): cases 1 and 3 are kept, 5, 7, ..., 23 (10
+# cases) listed as without result: 1 header + 14 rows.
+proppant_sweep_check("a worker process that dies is reported" nonzero "worker process 1 of 2 exited with status 9"
+                     ERRFILE ${_d}/die/sweep.csv.errors.txt "^case 5: no result.*case 23: no result"
+                     CSV ${_d}/die/sweep.csv 15
+                     CMD $<TARGET_FILE:sweep_driver> ${_toy} --jobs 2 --die-case 5 --out ${_d}/die)
 proppant_sweep_check("0 processes is refused" nonzero "run_sweep: processes = 0; valid: an integer >= 1"
                      CMD $<TARGET_FILE:sweep_driver> ${_toy} --jobs 0 --out ${_d}/bad)
 proppant_sweep_check("more processes than cases is refused" nonzero "sweep: 30 workers \\(ranks or processes\\) for 24 cases"

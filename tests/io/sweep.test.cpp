@@ -90,6 +90,11 @@ TEST_CASE("results survive serialisation and are gathered in case order whatever
     CHECK(report.errors()[0].message == "bad\n 1 1 9\n");
   }
   CHECK_THROWS_AS(io::deserialize_sweep_results("3 1 10\nabc"), IoError);
+  // A worker killed while writing: its complete records are kept, the torn one dropped.
+  const auto kept = io::deserialize_sweep_results("2 1 2\n2\n3 1 10\nabc", true);
+  REQUIRE(kept.size() == 1);
+  CHECK(kept[0].index == 2);
+  CHECK(io::deserialize_sweep_results("2 1 2\n2\n3 1", true).size() == 1);
 }
 
 TEST_CASE("a missing or duplicated case is never silently dropped", "[io][sweep]") {

@@ -11,9 +11,11 @@
 ///
 /// Runners: run_sweep() runs the cases in this process one after another, or, with
 /// SweepOptions::processes = K > 1, in K worker processes: each is this executable run again
-/// (posix_spawn of /proc/self/exe with the same argv) with PROPPANT_SWEEP_WORKER=w/K:file in its
-/// environment; it re-parses its command line, builds the same sweep, runs its share, writes the
-/// results to `file` and exits inside run_sweep(). Processes, not threads: the engines keep state
+/// (posix_spawn of /proc/self/exe with the same argv) with PROPPANT_SWEEP_WORKER=w/K/S:file in its
+/// environment; it re-parses its command line, builds the same sweeps, skips the program's other
+/// run_sweep() calls (empty reports, nothing written), runs its share of sweep number S, writes the
+/// results to `file` and exits inside run_sweep(). So main() must not write files before its
+/// sweeps unless in_sweep_worker() is false. Processes, not threads: the engines keep state
 /// that is not thread-safe (FFTW planning, OpenMP pools), and a crashed case cannot take the parent
 /// with it. MPI ranks: proppant/io/mpi_sweep.hpp (compiled only with PROPPANT_HAVE_MPI).
 
@@ -153,17 +155,23 @@ inline std::string serialize_sweep_results(const std::vector<SweepResult>& resul
   return s;
 }
 
-inline std::vector<SweepResult> deserialize_sweep_results(const std::string& bytes) {
+/// The inverse of serialize_sweep_results(). With `keep_complete` a truncated last record (a
+/// worker killed while writing) is dropped instead of being an IoError.
+inline std::vector<SweepResult> deserialize_sweep_results(const std::string& bytes,
+                                                          bool keep_complete = false) {
   std::vector<SweepResult> out;
   std::size_t pos = 0;
   while (pos < bytes.size()) {
     const std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos && keep_complete) break;
     if (eol == std::string::npos) throw IoError("sweep: truncated result header in a worker's output");
     std::istringstream head(bytes.substr(pos, eol - pos));
     SweepResult r;
     int ok = 0;
     std::size_t n = 0;
-    if (!(head >> r.index >> ok >> n) || eol + 1 + n > bytes.size())
+    const bool good = static_cast<bool>(head >> r.index >> ok >> n);
+    if (good && eol + 1 + n > bytes.size() && keep_complete) break;
+    if (!good || eol + 1 + n > bytes.size())
       throw IoError("sweep: malformed or truncated result in a worker's output");
     r.ok = ok == 1;
     r.text = bytes.substr(eol + 1, n);
@@ -188,7 +196,7 @@ class SweepReport {
     }
     for (std::size_t i = 0; i < spec.cases; ++i) {
       if (by_index[i] == nullptr) {
-        errors_.push_back({i, "no result (the worker that ran it died)"});
+        errors_.push_back({i, "no result (its worker process died while running it or before)"});
       } else if (by_index[i]->ok) {
         rows_ += by_index[i]->text;
       } else {
@@ -207,6 +215,14 @@ class SweepReport {
   /// 0 when every case succeeded, 1 otherwise.
   int exit_status() const { return errors_.empty() && !failed_elsewhere_ ? 0 : 1; }
 
+  /// A report without rows that write() does not write: another sweep's, in a worker process.
+  static SweepReport skipped(const SweepSpec& spec) {
+    SweepReport r;
+    r.columns_ = spec.columns;
+    r.skipped_ = true;
+    return r;
+  }
+
   /// A report without rows whose exit status is 1: what an MPI rank other than 0 gets when a
   /// case failed (rank 0 holds and writes the failures).
   static SweepReport failed_elsewhere(const SweepSpec& spec) {
@@ -217,8 +233,10 @@ class SweepReport {
   }
 
   /// Write the CSV to `path` (creating folders); with failures also `<path>.errors.txt`, one line
-  /// per failed case ("case I: message"), and the same lines on `log`.
+  /// per failed case ("case I: message"), and the same lines on `log`. A skipped report (another
+  /// sweep's, in a worker process) writes nothing.
   void write(const std::filesystem::path& path, std::ostream& log) const {
+    if (skipped_) return;
     if (path.has_parent_path()) {
       std::error_code ec;
       std::filesystem::create_directories(path.parent_path(), ec);
@@ -251,6 +269,7 @@ class SweepReport {
   std::string rows_;
   std::vector<SweepError> errors_;
   bool failed_elsewhere_ = false;
+  bool skipped_ = false;
 };
 
 /// Run the cases `share` in this process.
@@ -274,33 +293,61 @@ namespace detail {
 
 inline constexpr const char* sweep_worker_env = "PROPPANT_SWEEP_WORKER";
 
-/// In a worker process: run share w of K, write it to the file named in the environment, exit.
+/// This process's role, read once from PROPPANT_SWEEP_WORKER=w/K/S:file: worker w of K for the
+/// S-th run_sweep() call of the program (S counts from 0, so that `--all` runs of several sweeps
+/// send each worker to the right one).
+struct SweepWorkerRole {
+  bool active = false;
+  int worker = 0, workers = 0;
+  std::size_t sweep = 0;
+  std::string file;
+};
+
+inline const SweepWorkerRole& sweep_worker_role() {
+  static const SweepWorkerRole role = [] {
+    SweepWorkerRole r;
+    const char* env = std::getenv(sweep_worker_env);
+    if (env == nullptr) return r;
+    const std::string what = env;
+    const auto s1 = what.find('/');
+    const auto s2 = s1 == std::string::npos ? s1 : what.find('/', s1 + 1);
+    const auto colon = s2 == std::string::npos ? s2 : what.find(':', s2 + 1);
+    if (colon == std::string::npos ||
+        std::from_chars(what.data(), what.data() + s1, r.worker).ec != std::errc{} ||
+        std::from_chars(what.data() + s1 + 1, what.data() + s2, r.workers).ec != std::errc{} ||
+        std::from_chars(what.data() + s2 + 1, what.data() + colon, r.sweep).ec != std::errc{}) {
+      std::fprintf(stderr, "sweep worker: malformed %s='%s' (expected w/K/S:file)\n", sweep_worker_env,
+                   what.c_str());
+      std::_Exit(3);
+    }
+    r.active = true;
+    r.file = what.substr(colon + 1);
+    return r;
+  }();
+  return role;
+}
+
+/// The number of this run_sweep() call in the program (0, 1, ...), the same in parent and workers.
+inline std::size_t next_sweep_number() {
+  static std::size_t n = 0;
+  return n++;
+}
+
+/// In a worker process: run its share of this sweep, appending each result to the role's file
+/// as it completes (a crash loses only the case that crashed and those after it), then exit.
 [[noreturn]] inline void run_sweep_worker(const SweepSpec& spec, const SweepFunction& fn,
-                                          const std::string& what) {
-  const auto slash = what.find('/');
-  const auto colon = what.find(':');
-  int w = -1, k = 0;
-  if (slash == std::string::npos || colon == std::string::npos || colon < slash ||
-      std::from_chars(what.data(), what.data() + slash, w).ec != std::errc{} ||
-      std::from_chars(what.data() + slash + 1, what.data() + colon, k).ec != std::errc{}) {
-    std::fprintf(stderr, "sweep worker: malformed %s='%s' (expected w/K:file)\n", sweep_worker_env,
-                 what.c_str());
-    std::_Exit(3);
-  }
-  const std::string file = what.substr(colon + 1);
+                                          const SweepWorkerRole& role) {
   ::unsetenv(sweep_worker_env);  // not inherited by what the cases run
   try {
-    const std::string bytes =
-        serialize_sweep_results(run_sweep_share(spec, fn, sweep_share(spec.cases, w, k)));
-    const std::string tmp = file + ".part";
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << bytes;
-      if (!out) throw IoError("sweep worker: cannot write '" + tmp + "'");
+    std::ofstream out(role.file, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError("sweep worker: cannot open '" + role.file + "'");
+    for (const std::size_t i : sweep_share(spec.cases, role.worker, role.workers)) {
+      out << serialize_sweep_results({run_sweep_case(spec, fn, i)});
+      out.flush();
+      if (!out) throw IoError("sweep worker: cannot write '" + role.file + "'");
     }
-    std::filesystem::rename(tmp, file);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sweep worker %d/%d: %s\n", w, k, e.what());
+    std::fprintf(stderr, "sweep worker %d/%d: %s\n", role.worker, role.workers, e.what());
     std::fflush(nullptr);
     std::_Exit(3);
   }
@@ -310,7 +357,8 @@ inline constexpr const char* sweep_worker_env = "PROPPANT_SWEEP_WORKER";
 
 /// Spawn K copies of this executable as workers, wait for them, read their results. A worker that
 /// dies leaves its cases without results (the report lists them as failed) and is named on stderr.
-inline std::vector<SweepResult> run_sweep_processes(int k, const std::vector<std::string>& argv) {
+inline std::vector<SweepResult> run_sweep_processes(int k, std::size_t sweep,
+                                                    const std::vector<std::string>& argv) {
   std::string tmpl = (std::filesystem::temp_directory_path() / "proppant_sweep_XXXXXX").string();
   if (::mkdtemp(tmpl.data()) == nullptr)
     throw IoError("run_sweep: cannot create a temporary folder from '" + tmpl + "'");
@@ -325,8 +373,8 @@ inline std::vector<SweepResult> run_sweep_processes(int k, const std::vector<std
   std::vector<pid_t> pids;
   for (int w = 0; w < k; ++w) {
     std::vector<std::string> env = envs;
-    env.push_back(std::string(sweep_worker_env) + "=" + std::to_string(w) + "/" + std::to_string(k) + ":" +
-                  (dir / ("worker" + std::to_string(w) + ".bin")).string());
+    env.push_back(std::string(sweep_worker_env) + "=" + std::to_string(w) + "/" + std::to_string(k) + "/" +
+                  std::to_string(sweep) + ":" + (dir / ("worker" + std::to_string(w) + ".bin")).string());
     std::vector<char*> envp;
     for (auto& e : env) envp.push_back(e.data());
     envp.push_back(nullptr);
@@ -346,16 +394,17 @@ inline std::vector<SweepResult> run_sweep_processes(int k, const std::vector<std
     int status = 0;
     ::waitpid(pids[static_cast<std::size_t>(w)], &status, 0);
     const auto file = dir / ("worker" + std::to_string(w) + ".bin");
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !std::filesystem::exists(file)) {
-      std::fprintf(stderr, "run_sweep: worker process %d of %d %s; its cases have no result\n", w, k,
-                   WIFSIGNALED(status)
-                       ? ("died of signal " + std::to_string(WTERMSIG(status))).c_str()
-                       : ("exited with status " + std::to_string(WEXITSTATUS(status))).c_str());
-      continue;
+    const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!clean) {
+      std::fprintf(
+          stderr, "run_sweep: worker process %d of %d %s; its unfinished cases have no result\n", w, k,
+          WIFSIGNALED(status) ? ("died of signal " + std::to_string(WTERMSIG(status))).c_str()
+                              : ("exited with status " + std::to_string(WEXITSTATUS(status))).c_str());
     }
+    if (!std::filesystem::exists(file)) continue;
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (auto& r : deserialize_sweep_results(bytes)) out.push_back(std::move(r));
+    for (auto& r : deserialize_sweep_results(bytes, !clean)) out.push_back(std::move(r));
   }
   std::filesystem::remove_all(dir);
   return out;
@@ -363,11 +412,21 @@ inline std::vector<SweepResult> run_sweep_processes(int k, const std::vector<std
 
 }  // namespace detail
 
+/// True in a worker process started by run_sweep(): code between sweeps that writes files or
+/// plots should skip that work there (SweepReport::write already does nothing in a worker).
+inline bool in_sweep_worker() { return detail::sweep_worker_role().active; }
+
 /// Run the sweep serially or in worker processes (see the file comment) and gather it. In a
-/// worker process (PROPPANT_SWEEP_WORKER set) this runs the worker's share and exits the process.
+/// worker process this runs the worker's share of its own sweep and exits the process; the
+/// program's other sweeps return an empty report there without running a case.
 inline SweepReport run_sweep(const SweepSpec& spec, const SweepFunction& fn, const SweepOptions& opt = {}) {
   spec.validate();
-  if (const char* w = std::getenv(detail::sweep_worker_env)) detail::run_sweep_worker(spec, fn, w);
+  const std::size_t number = detail::next_sweep_number();
+  const auto& role = detail::sweep_worker_role();
+  if (role.active) {
+    if (role.sweep == number) detail::run_sweep_worker(spec, fn, role);
+    return SweepReport::skipped(spec);
+  }
   if (opt.processes < 1)
     throw InvalidParameter("run_sweep: processes = " + std::to_string(opt.processes) +
                            "; valid: an integer >= 1");
@@ -376,7 +435,7 @@ inline SweepReport run_sweep(const SweepSpec& spec, const SweepFunction& fn, con
   if (opt.argv.empty())
     throw InvalidParameter("run_sweep: processes = " + std::to_string(opt.processes) +
                            " needs SweepOptions::argv (the command line each worker runs again)");
-  return SweepReport(spec, detail::run_sweep_processes(opt.processes, opt.argv));
+  return SweepReport(spec, detail::run_sweep_processes(opt.processes, number, opt.argv));
 }
 
 }  // namespace proppant::io
