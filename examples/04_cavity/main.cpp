@@ -14,7 +14,7 @@
 // over the run (no overshoot above the lid velocity with a TVD scheme).
 //
 // Usage: example_04_cavity --n N --re RE --t-end T [--cfl C | --dt DT]
-//        [--advection central|vanleer|mc] [--no-plot] --out DIR
+//        [--advection central|vanleer|mc] [--planning measure|estimate] [--no-plot] --out DIR
 // (--cfl: adaptive step at that Courant number, default 0.5; --dt: fixed step; --advection: the
 // advection policy, central (default) or TVD with the van Leer / monotonized-central limiter)
 #include <algorithm>
@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   int cells = 64;
   double re = 100.0, t_end = 10.0, cfl = 0.5, fixed_dt = 0.0;
   bool no_plot = false;
-  std::string out_dir = ".", advection = "central";
+  std::string out_dir = ".", advection = "central", planning = "measure";
   proppant::examples::Args args("example_04_cavity",
                                 "Lid-driven cavity against Ghia, Marchi and Botella & Peyret");
   args.integer("--n", cells, "cells per side (even)", 2, 1000000)
@@ -52,6 +52,7 @@ int run(int argc, char** argv) {
       .real("--cfl", cfl, "Courant number of the adaptive step", 1e-6, 1.0)
       .real("--dt", fixed_dt, "fixed step instead of the adaptive one (0: adaptive)", 0.0, 1e3)
       .choice("--advection", advection, {"central", "vanleer", "mc"}, "advection scheme")
+      .choice("--planning", planning, {"measure", "estimate"}, "FFTW planning (measure: timed plans)")
       .flag("--no-plot", no_plot, "skip the PNG")
       .text("--out", out_dir, "output directory");
   args.parse(argc, argv);
@@ -64,7 +65,8 @@ int run(int argc, char** argv) {
   FlowParams params;
   params.density = 1.0;
   params.cfl = cfl;
-  params.planning = FftPlanning::measure;  // plans are made once; measuring pays off over the run
+  // Plans are made once; measuring (the default) pays off over a long run.
+  params.planning = planning == "estimate" ? FftPlanning::estimate : FftPlanning::measure;
   // No-slip walls, lid y = 1 at u = 1, z periodic with one cell (a 2D flow); nu = 1 / Re.
   // The largest speed over the run is tracked for Re = 1000 and the TVD schemes only (the
   // default Re = 100 run, timed against OpenFOAM, does no extra pass).

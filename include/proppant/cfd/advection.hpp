@@ -48,6 +48,9 @@ concept AdvectionScheme = requires(const A& a, const FaceLayout& L, const Veloci
 struct CentralAdvection {
   static constexpr std::string_view name() { return "Central"; }
   void rate(const FaceLayout& L, const VelocityField& u, int c, Field3<double>& out, int threads) const {
+    if (!L.masked())
+      return parallel_rows(L, c, threads,
+                           [&](Index q0, Index n) { stencil::advection_row(L, u, c, q0, n, out); });
     parallel_active(L, c, threads, [&](Index q) { out[q] = -stencil::advection(L, u, c, q); });
   }
 };

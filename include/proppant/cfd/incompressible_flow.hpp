@@ -256,14 +256,22 @@ class IncompressibleFlow {
       const bool prescribed = prescribed_.any(c);
       FftPoissonSolver* box = prescribed ? nullptr : immersed_box_solver(c);
       Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
-      parallel_active(layout_, c, params_.threads, [&](Index q) {
+      auto combine = [&](Index q, double dn) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
-        const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
         rhs[q] = uc[q] + dt * (w_new * e[q] + w_old * eold[q] + t + (fc[q] + fdrive - gp) / rho) +
                  (1.0 - theta) * dt / rho * dn;
         if (dn_keep) (*dn_keep)[q] = dn;
-      });
+      };
+      if (constant_viscosity_ && !layout_.masked()) {  // row kernels, same bits
+        parallel_rows(layout_, c, params_.threads, [&](Index q0, Index n) {
+          stencil::laplacian_row(layout_, uc, q0, n, rhs.data() + q0);
+          for (Index q = q0; q < q0 + n; ++q) combine(q, viscosity_.eta_const() * rhs[q]);
+        });
+      } else {
+        parallel_active(layout_, c, params_.threads,
+                        [&](Index q) { combine(q, viscosity_.diffusion(layout_, c, uc, q)); });
+      }
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
       if (prescribed) {
         const double rho_v = rho * layout_.h(0) * layout_.h(1) * layout_.h(2);

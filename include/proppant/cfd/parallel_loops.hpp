@@ -44,6 +44,24 @@ void parallel_active(const FaceLayout& L, int c, int threads, F&& f) {
     }
 }
 
+/// The rows of active c faces of an unmasked layout on `threads` threads: f(q0, n), the faces
+/// q0 .. q0 + n - 1 of one x row (the row kernels of stencils.hpp).
+template <class F>
+void parallel_rows(const FaceLayout& L, int c, int threads, F&& f) {
+  std::array<Index, 3> lo{0, 0, 0};
+  const std::array<Index, 3> hi{L.n(0), L.n(1), L.n(2)};
+  if (!L.periodic(c)) lo[c] = 1;
+  const Index n = hi[0] - lo[0];
+  if (threads <= 1) {
+    for (Index k = lo[2]; k < hi[2]; ++k)
+      for (Index j = lo[1]; j < hi[1]; ++j) f(L.linear(lo[0], j, k), n);
+    return;
+  }
+  PROPPANT_OMP_ROWS
+  for (Index k = lo[2]; k < hi[2]; ++k)
+    for (Index j = lo[1]; j < hi[1]; ++j) f(L.linear(lo[0], j, k), n);
+}
+
 /// FaceLayout::for_faces on `threads` threads. f(i, j, k, q).
 template <class F>
 void parallel_faces(const FaceLayout& L, int c, bool include_dup, int threads, F&& f) {

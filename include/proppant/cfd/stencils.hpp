@@ -70,6 +70,54 @@ inline double advection(const FaceLayout& L, const VelocityField& u, int c, Inde
   return sum;
 }
 
+/// Row kernel of `advection` for an unmasked layout: out[q] = -div(u u_c) on the c faces
+/// q0 .. q0 + n - 1 of one x row, with the arithmetic of `advection` (same bits), axis by axis
+/// so that each pass is a plain vectorisable loop.
+inline void advection_row(const FaceLayout& L, const VelocityField& u, int c, Index q0, Index n,
+                          Field3<double>& out) {
+  const double* __restrict uc = u[c].data() + q0;
+  double* __restrict o = out.data() + q0;
+  const Index sc = L.offset(c);
+  for (Index i = 0; i < n; ++i) o[i] = 0.0;
+  for (int ia = 0; ia < L.nlive(); ++ia) {
+    const int a = L.live(ia);
+    const Index sa = L.offset(a);
+    const double h = L.h(a);
+    if (a == c) {
+      for (Index i = 0; i < n; ++i) {
+        const double hi = 0.5 * (uc[i] + uc[i + sc]);
+        const double lo = 0.5 * (uc[i - sc] + uc[i]);
+        o[i] += (hi * hi - lo * lo) / h;
+      }
+    } else {
+      const double* __restrict ua = u[a].data() + q0;
+      for (Index i = 0; i < n; ++i) {
+        const double ua_hi = 0.5 * (ua[i + sa] + ua[i + sa - sc]);
+        const double ua_lo = 0.5 * (ua[i] + ua[i - sc]);
+        const double uc_hi = 0.5 * (uc[i] + uc[i + sa]);
+        const double uc_lo = 0.5 * (uc[i - sa] + uc[i]);
+        o[i] += (ua_hi * uc_hi - ua_lo * uc_lo) / h;
+      }
+    }
+  }
+  for (Index i = 0; i < n; ++i) o[i] = -o[i];
+}
+
+/// Row kernel of the constant-viscosity `diffusion` without the factor eta, unmasked layout:
+/// out[q] = sum_a (x[q + s_a] - 2 x[q] + x[q - s_a]) / h_a^2 on q0 .. q0 + n - 1 (the sum of
+/// `diffusion`, same bits: diffusion = eta * out[q]).
+inline void laplacian_row(const FaceLayout& L, const Field3<double>& x, Index q0, Index n, double* out) {
+  const double* __restrict xr = x.data() + q0;
+  double* __restrict o = out;
+  for (Index i = 0; i < n; ++i) o[i] = 0.0;
+  for (int ia = 0; ia < L.nlive(); ++ia) {
+    const int a = L.live(ia);
+    const Index sa = L.offset(a);
+    const double ih2 = L.ih2(a);
+    for (Index i = 0; i < n; ++i) o[i] += (xr[i + sa] - 2.0 * xr[i] + xr[i - sa]) * ih2;
+  }
+}
+
 /// Neighbour value for tangential fluxes: a face inside a solid (holding the solid velocity w)
 /// gives the mirror 2 w - x[q] of the centre value.
 inline double neighbour(const FaceLayout& L, int c, const Field3<double>& x, Index qn, Index q) {
