@@ -16,3 +16,4 @@
 #include "proppant/cfd/turbulence.hpp"
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/k_epsilon.hpp"
+#include "proppant/cfd/viscosity_factor.hpp"

@@ -1,13 +1,17 @@
 // Flow checkpoint and restart: a run saved halfway and resumed in a new process continues
 // bitwise identically to the uninterrupted run (whole state: fields, pressure, AB2 history,
-// controller, shear-dependent viscosity), and a checkpoint of another configuration is refused.
+// controller, shear-dependent viscosity, a moving solid's velocity), and a checkpoint of another
+// configuration is refused.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "proppant/cfd.hpp"
 #include "proppant/rheology.hpp"
@@ -20,9 +24,22 @@ namespace fs = std::filesystem;
 
 // Case "newtonian": 3D periodic slot with walls on y, a masked sphere, flow-rate control and a
 // body force. Case "powerlaw": 3D power-law (n = 0.5) lid-driven box with walls, adaptive steps.
+// Case "moving": 3D periodic box with a sphere moving at (0.2, 0.05, -0.1) (immersed treatment,
+// set_solid_mask with a SolidVelocity); a resumed run builds the engine with the mask only (the
+// solid at rest) and must get the solid's velocity from the checkpoint.
 template <class Run>
-void with_case(const std::string& name, Run&& run) {
-  if (name == "newtonian") {
+void with_case(const std::string& name, Run&& run, bool resuming = false) {
+  if (name == "moving") {
+    const MacGrid grid({12, 8, 8}, Vec3(1.5, 1.0, 1.0));
+    const SolidMask mask(grid, [](const Vec3& x) { return (x - Vec3(0.7, 0.5, 0.5)).norm() - 0.25; });
+    FlowParams p;
+    p.density = 1.0;
+    p.solid_treatment = SolidTreatment::immersed;
+    IncompressibleFlow flow(grid, BoxBoundary{}, rheology::Newtonian({0.1}), p, mask);
+    if (!resuming) flow.set_solid_mask(mask, [](const Vec3&) { return Vec3(0.2, 0.05, -0.1); });
+    flow.set_drive(MeanPressureGradient{Vec3(1.0, 0.0, 0.0)});
+    run(flow, [](auto& f) { f.step(0.01); });
+  } else if (name == "newtonian") {
     const MacGrid grid({12, 10, 6}, Vec3(1.2, 1.0, 0.6));
     BoxBoundary bc;
     bc.set_axis(1, NoSlipWall{});
@@ -61,11 +78,14 @@ fs::path dir() { return fs::path(PROPPANT_TEST_OUTPUT_DIR) / "cfd_checkpoint"; }
 TEST_CASE("cfd checkpoint: resume in this process (helper, run by the restart test)", "[.cfd-resume]") {
   const char* name = std::getenv("PROPPANT_CFD_RESUME_CASE");
   REQUIRE(name != nullptr);
-  with_case(name, [&](auto& flow, auto step) {
-    flow.load(dir() / (std::string(name) + "_half.chk"));
-    for (int s = 0; s < second_half; ++s) step(flow);
-    flow.save(dir() / (std::string(name) + "_resumed.chk"));
-  });
+  with_case(
+      name,
+      [&](auto& flow, auto step) {
+        flow.load(dir() / (std::string(name) + "_half.chk"));
+        for (int s = 0; s < second_half; ++s) step(flow);
+        flow.save(dir() / (std::string(name) + "_resumed.chk"));
+      },
+      true);
 }
 
 TEST_CASE("A flow resumed from a checkpoint in a new process continues bitwise identically",
@@ -73,7 +93,8 @@ TEST_CASE("A flow resumed from a checkpoint in a new process continues bitwise i
   // Reference: the uninterrupted run itself. The final states are compared as checkpoint files
   // (every state byte, section checksums included): equal bytes, nothing less.
   fs::create_directories(dir());
-  for (const std::string name : {"newtonian", "powerlaw"}) {
+  for (const std::string name : {"newtonian", "powerlaw", "moving"}) {
+    std::vector<double> straight_u;
     INFO("case " << name);
     with_case(name, [&](auto& flow, auto step) {
       for (int s = 0; s < first_half; ++s) step(flow);
@@ -81,6 +102,8 @@ TEST_CASE("A flow resumed from a checkpoint in a new process continues bitwise i
       for (int s = 0; s < second_half; ++s) step(flow);
       flow.save(dir() / (name + "_straight.chk"));
       CHECK(flow.steps() == first_half + second_half);
+      const auto& u = flow.velocity(0);
+      straight_u.assign(u.data(), u.data() + u.storage_size());
     });
     fs::remove(dir() / (name + "_resumed.chk"));
     const std::string cmd = "PROPPANT_CFD_RESUME_CASE=" + name + " " +
@@ -98,6 +121,20 @@ TEST_CASE("A flow resumed from a checkpoint in a new process continues bitwise i
       flow.save(dir() / (name + "_short.chk"));
     });
     CHECK(slurp(dir() / (name + "_short.chk")) != straight);
+    if (name == "moving") {
+      // The solid's velocity matters: the same run with the solid at rest ends elsewhere.
+      with_case(
+          name,
+          [&](auto& flow, auto step) {
+            for (int s = 0; s < first_half + second_half; ++s) step(flow);
+            const auto& u = flow.velocity(0);
+            double diff = 0.0;
+            for (Index q = 0; q < u.storage_size(); ++q)
+              diff = std::max(diff, std::abs(u[q] - straight_u[static_cast<std::size_t>(q)]));
+            CHECK(diff > 1e-3);
+          },
+          true);
+    }
   }
 }
 

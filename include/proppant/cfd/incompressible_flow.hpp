@@ -48,6 +48,7 @@
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/detail/boundary_flux_check.hpp"
 #include "proppant/cfd/detail/flow_checkpoint.hpp"
+#include "proppant/cfd/detail/flow_memory.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -87,7 +88,7 @@ class IncompressibleFlow {
 
   IncompressibleFlow(const MacGrid& grid, BoxBoundary boundary, Fluid fluid, Params params = {},
                      SolidMask mask = {}, Turbulence turbulence = {})
-      : grid_(memory_checked(grid, mask)),
+      : grid_(detail::flow_memory_checked(grid, boundary, mask, constant_viscosity_)),
         bc_(validated(std::move(boundary))),
         params_(validated(params)),
         mask_(std::move(mask)),
@@ -120,6 +121,9 @@ class IncompressibleFlow {
   const BoxBoundary& boundary() const { return bc_; }
   const Params& params() const { return params_; }
   const Fluid& fluid() const { return viscosity_.fluid(); }
+  /// The per-cell viscosity factor of a CellViscosityFactor fluid (cell-centred, default 1,
+  /// > 0; viscosity_factor.hpp): set it between steps, the next step reads it.
+  Field3<double>& viscosity_factor() requires Viscosity::has_factor { return viscosity_.factor(); }
   /// The turbulence policy (a transported closure's fields: k, epsilon; set_state to initialise).
   const Turbulence& turbulence() const { return viscosity_.turbulence(); }
   Turbulence& turbulence() { return viscosity_.turbulence(); }
@@ -409,25 +413,6 @@ class IncompressibleFlow {
   }
 
  private:
-  // Estimate the bytes the engine will hold and refuse a grid this machine cannot hold (instead
-  // of std::bad_alloc or the OOM killer halfway through the constructor).
-  static const MacGrid& memory_checked(const MacGrid& g, const SolidMask& mask) {
-    const double n0 = static_cast<double>(g.cells(0)), n1 = static_cast<double>(g.cells(1)),
-                 n2 = static_cast<double>(g.cells(2));
-    const double storage = (n0 + 3.0) * (n1 + 3.0) * (n2 + 3.0);  // a field: n + 1 values + 2 ghosts per axis
-    const double cells = n0 * n1 * n2;
-    const bool masked = mask.any();
-    // u, force, two AB2 terms (3 each), p, rhs, phi, div u*, one solver scratch (+ masked scratch);
-    // shear-dependent: eta at cells and edges, gamma^2 work, u^{n-1}, the explicit remainder.
-    const double fields = 18.0 + (masked ? 1.0 : 0.0) + (constant_viscosity_ ? 0.0 : 14.0);
-    // FFT buffers (pressure + three Helmholtz), Krylov vectors, face flags and solid flags.
-    const double bytes = 8.0 * (fields * storage + 4.0 * cells + 6.0 * cells) + 4.0 * storage;
-    std::ostringstream what;
-    what << "a " << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2) << " grid";
-    require_memory("IncompressibleFlow", what.str(), bytes);
-    return g;
-  }
-
   static BoxBoundary validated(BoxBoundary bc) {
     bc.validate();
     return bc;

@@ -57,6 +57,13 @@ class SolidState {
   /// The solid faces of component c (linear indices) and their velocity (empty: all zero).
   const std::vector<Index>& faces(int c) const { return faces_[c]; }
   const std::vector<double>& values(int c) const { return values_[c]; }
+  /// Replace the solid's velocity on the faces of component c (a checkpoint's values): empty
+  /// (at rest) or one value per face of faces(c); returns false (nothing changed) otherwise.
+  bool set_values(int c, std::vector<double> v) {
+    if (!v.empty() && v.size() != faces_[c].size()) return false;
+    values_[c] = std::move(v);
+    return true;
+  }
 
   /// Install a new mask and solid velocity (see the file comment).
   void replace(const MacGrid& grid, const BoxBoundary& bc, FaceLayout& L, MomentumSolver& momentum,

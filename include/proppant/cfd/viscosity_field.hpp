@@ -42,6 +42,7 @@
 #include "proppant/cfd/mac_grid.hpp"
 #include "proppant/cfd/stencils.hpp"
 #include "proppant/cfd/turbulence.hpp"
+#include "proppant/cfd/viscosity_factor.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/field.hpp"
 #include "proppant/rheology/concepts.hpp"
@@ -62,6 +63,8 @@ class ViscosityField {
   static constexpr bool constant = !Fluid::shear_dependent && !Turbulence::adds_viscosity;
   /// True for a closure with its own fields (k-epsilon): turbulence.hpp.
   static constexpr bool transported = is_transported_turbulence<Turbulence>;
+  /// True for a fluid with a per-cell viscosity factor (viscosity_factor.hpp).
+  static constexpr bool has_factor = has_cell_factor<Fluid>;
 
   ViscosityField(const MacGrid& grid, Fluid fluid, Turbulence turbulence,
                  ViscousSplitting splitting = ViscousSplitting::local)
@@ -82,8 +85,16 @@ class ViscosityField {
         eta_mol_ = grid.make_field();
         turbulence_.attach(grid);
       }
+      if constexpr (has_factor) {
+        factor_ = grid.make_field();
+        factor_.fill(1.0);
+      }
     }
   }
+
+  /// The per-cell viscosity factor (cell-centred; has_factor only), read at the next update.
+  Field3<double>& factor() requires has_factor { return factor_; }
+  const Field3<double>& factor() const requires has_factor { return factor_; }
 
   const Fluid& fluid() const { return fluid_; }
   const Turbulence& turbulence() const { return turbulence_; }
@@ -116,6 +127,7 @@ class ViscosityField {
     if constexpr (transported)
       throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
                     " carries transported fields (k, epsilon) that save/load does not hold yet");
+    if constexpr (has_factor) detail::put_field(out, factor_);
     if constexpr (!constant) {
       out << eta_max_ << eta_ref_;
       detail::put_field(out, eta_cell_);
@@ -130,6 +142,7 @@ class ViscosityField {
     if constexpr (transported)
       throw IoError("IncompressibleFlow checkpoint: turbulence = " + std::string(Turbulence::name()) +
                     " carries transported fields (k, epsilon) that save/load does not hold yet");
+    if constexpr (has_factor) detail::get_field(in, factor_, "viscosity factor");
     if constexpr (!constant) {
       in >> eta_max_ >> eta_ref_;
       detail::get_field(in, eta_cell_, "eta");
@@ -220,13 +233,20 @@ class ViscosityField {
     }
     double eta_max = 0.0;
     const double hmin = L.h_min();
-    auto eta_of = [&](double gamma2) {
+    // factor: the cell or edge viscosity factor (1 for a plain fluid, folded away at compile time).
+    auto eta_of = [&](double gamma2, double factor) {
       const double g = std::sqrt(std::max(gamma2, 0.0));
       double e = fluid_.viscosity(g);
+      if constexpr (has_factor) e *= factor;
       if constexpr (Turbulence::adds_viscosity && !transported)
         e += turbulence_.eddy_viscosity(g, density, hmin);
       return e;
     };
+    [[maybe_unused]] double edge_order = -1.0;
+    if constexpr (has_factor) {
+      check_factor(L, ghosts);
+      edge_order = fluid_.edge_mean_order();
+    }
     // Cell pass: 2 sum (d_i u_i)^2 plus the edge averages; eta_cell from the full gamma^2.
     L.for_cells([&](Index, Index, Index, Index q) {
       double d2 = 0.0;
@@ -241,7 +261,9 @@ class ViscosityField {
         g2 += gp;
       }
       total_[q] = g2;
-      const double e = eta_of(g2);
+      double f = 1.0;
+      if constexpr (has_factor) f = factor_[q];
+      const double e = eta_of(g2, f);
       eta_cell_[q] = L.is_solid(q) ? 0.0 : e;
       if (!L.is_solid(q)) eta_max = std::max(eta_max, e);
     });
@@ -275,7 +297,19 @@ class ViscosityField {
             const std::array<Index, 4> cells{q, q - sa, q - sb, q - sa - sb};
             double rest = 0.0;
             for (Index cq : cells) rest += total_[cq] - g_cell_[pidx][cq];
-            double e = eta_of(out[q] + 0.25 * rest);
+            double f = 1.0;
+            if constexpr (has_factor) {
+              // The power mean of order p of the four cells (see viscosity_factor.hpp).
+              double sum = 0.0;
+              if (edge_order == -1.0) {
+                for (Index cq : cells) sum += 1.0 / factor_[cq];
+                f = 4.0 / sum;
+              } else {
+                for (Index cq : cells) sum += std::pow(factor_[cq], edge_order);
+                f = std::pow(0.25 * sum, 1.0 / edge_order);
+              }
+            }
+            double e = eta_of(out[q] + 0.25 * rest, f);
             if constexpr (transported) e += turbulence_.edge_eddy_viscosity(pidx, q);
             out[q] = e;
             // An edge next to a fluid cell carries a tangential flux: it counts for the reference.
@@ -301,6 +335,20 @@ class ViscosityField {
     return 0.25 * (e[q] + e[q + sa] + e[q + sb] + e[q + sa + sb]);
   }
 
+  // The factor must be positive and finite in every fluid cell (a solid cell's is not read for
+  // its own viscosity, but may enter an edge mean: it must be positive too); ghosts follow the
+  // cells (periodic wrap, zero gradient at walls).
+  void check_factor(const FaceLayout& L, const GhostFiller& ghosts) requires has_factor {
+    L.for_cells([&](Index i, Index j, Index k, Index q) {
+      const double f = factor_[q];
+      if (!(f > 0.0 && std::isfinite(f)))
+        throw InvalidParameter("IncompressibleFlow: viscosity factor = " + std::to_string(f) + " at cell (" +
+                               std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+                               ") is outside (0, inf)");
+    });
+    ghosts.cell_neumann(factor_);
+  }
+
   // R = 2 D bounds V = D + T for solenoidal fields (see the file comment).
   static constexpr double local_factor = 2.0;
 
@@ -312,6 +360,7 @@ class ViscosityField {
   double eta_ref_ = 0.0;
   Field3<double> eta_cell_, total_;
   Field3<double> eta_mol_;  // the fluid's viscosity at cells (transported closures only)
+  Field3<double> factor_;   // the per-cell viscosity factor (has_factor only)
   std::array<Field3<double>, 3> eta_edge_, g_cell_;
   // u^{n-1}, overwritten by the mid-step extrapolation while eta is evaluated, then u^n again.
   std::array<Field3<double>, 3> u_prev_;

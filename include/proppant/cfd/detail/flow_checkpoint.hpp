@@ -6,7 +6,8 @@
 /// State (section "flow", in this order): time, step count, the last two step sizes, the AB2
 /// flag, the dormant components, the last StepReport; u (3 components), body force (3), the AB2
 /// history of the advection term (3), p, the last pressure increment; the drive (kind, its
-/// values, the controller's gradient); the solid cells (checked against the running mask); the
+/// values, the controller's gradient); the solid cells (checked against the running mask) and
+/// the solid's velocity on its faces (per component: empty at rest, else one value a face); the
 /// shear-dependent viscosity's state (eta at cells and edges, u^{n-1}, the explicit remainder).
 /// Each field is written whole (ghosts included), raw doubles: no decimal round trip.
 /// Not state: FFT plans, solver scratch and the AB2 work array (rebuilt or overwritten before
@@ -106,6 +107,7 @@ struct FlowCheckpoint {
     f.layout_.for_cells(
         [&](Index, Index, Index, Index q) { solid.push_back(f.layout_.is_solid(q) ? 1 : 0); });
     out << solid;
+    for (int c = 0; c < 3; ++c) out << f.solid_.values(c);  // a moving solid's face velocities
     f.viscosity_.save(out);
   }
 
@@ -138,6 +140,13 @@ struct FlowCheckpoint {
     in >> saved;
     if (saved != solid)
       throw IoError("checkpoint " + in.where() + ": the solid mask differs from the running configuration");
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> v;
+      in >> v;
+      if (!f.solid_.set_values(c, std::move(v)))
+        throw IoError("checkpoint " + in.where() + ": the solid velocity of component " + std::to_string(c) +
+                      " does not match the solid faces");
+    }
     f.viscosity_.load(in);
   }
 };
