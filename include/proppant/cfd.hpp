@@ -16,4 +16,5 @@
 #include "proppant/cfd/turbulence.hpp"
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/k_epsilon.hpp"
+#include "proppant/cfd/turbulence/launder_sharma.hpp"
 #include "proppant/cfd/viscosity_factor.hpp"
