@@ -17,3 +17,4 @@
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/k_epsilon.hpp"
 #include "proppant/cfd/turbulence/launder_sharma.hpp"
+#include "proppant/cfd/viscosity_factor.hpp"

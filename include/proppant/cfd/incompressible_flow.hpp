@@ -48,6 +48,7 @@
 #include "proppant/cfd/boundary_conditions.hpp"
 #include "proppant/cfd/detail/boundary_flux_check.hpp"
 #include "proppant/cfd/detail/flow_checkpoint.hpp"
+#include "proppant/cfd/detail/flow_memory.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -87,7 +88,7 @@ class IncompressibleFlow {
 
   IncompressibleFlow(const MacGrid& grid, BoxBoundary boundary, Fluid fluid, Params params = {},
                      SolidMask mask = {}, Turbulence turbulence = {})
-      : grid_(memory_checked(grid, mask)),
+      : grid_(detail::flow_memory_checked(grid, boundary, mask, constant_viscosity_)),
         bc_(validated(std::move(boundary))),
         params_(validated(params)),
         mask_(std::move(mask)),
@@ -120,6 +121,9 @@ class IncompressibleFlow {
   const BoxBoundary& boundary() const { return bc_; }
   const Params& params() const { return params_; }
   const Fluid& fluid() const { return viscosity_.fluid(); }
+  /// The per-cell viscosity factor of a CellViscosityFactor fluid (cell-centred, default 1,
+  /// > 0; viscosity_factor.hpp): set it between steps, the next step reads it.
+  Field3<double>& viscosity_factor() requires Viscosity::has_factor { return viscosity_.factor(); }
   /// The turbulence policy (a transported closure's fields: k, epsilon; set_state to initialise).
   const Turbulence& turbulence() const { return viscosity_.turbulence(); }
   Turbulence& turbulence() { return viscosity_.turbulence(); }
@@ -256,14 +260,22 @@ class IncompressibleFlow {
       const bool prescribed = prescribed_.any(c);
       FftPoissonSolver* box = prescribed ? nullptr : immersed_box_solver(c);
       Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
-      parallel_active(layout_, c, params_.threads, [&](Index q) {
+      auto combine = [&](Index q, double dn) {
         const double gp = (p_[q] - p_[q - sc]) / hc;
-        const double dn = viscosity_.diffusion(layout_, c, uc, q);
         const double t = ts ? (*ts)[q] : 0.0;
         rhs[q] = uc[q] + dt * (w_new * e[q] + w_old * eold[q] + t + (fc[q] + fdrive - gp) / rho) +
                  (1.0 - theta) * dt / rho * dn;
         if (dn_keep) (*dn_keep)[q] = dn;
-      });
+      };
+      if (constant_viscosity_ && !layout_.masked()) {  // row kernels, same bits
+        parallel_rows(layout_, c, params_.threads, [&](Index q0, Index n) {
+          stencil::laplacian_row(layout_, uc, q0, n, rhs.data() + q0);
+          for (Index q = q0; q < q0 + n; ++q) combine(q, viscosity_.eta_const() * rhs[q]);
+        });
+      } else {
+        parallel_active(layout_, c, params_.threads,
+                        [&](Index q) { combine(q, viscosity_.diffusion(layout_, c, uc, q)); });
+      }
       // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
       if (prescribed) {
         const double rho_v = rho * layout_.h(0) * layout_.h(1) * layout_.h(2);
@@ -401,25 +413,6 @@ class IncompressibleFlow {
   }
 
  private:
-  // Estimate the bytes the engine will hold and refuse a grid this machine cannot hold (instead
-  // of std::bad_alloc or the OOM killer halfway through the constructor).
-  static const MacGrid& memory_checked(const MacGrid& g, const SolidMask& mask) {
-    const double n0 = static_cast<double>(g.cells(0)), n1 = static_cast<double>(g.cells(1)),
-                 n2 = static_cast<double>(g.cells(2));
-    const double storage = (n0 + 3.0) * (n1 + 3.0) * (n2 + 3.0);  // a field: n + 1 values + 2 ghosts per axis
-    const double cells = n0 * n1 * n2;
-    const bool masked = mask.any();
-    // u, force, two AB2 terms (3 each), p, rhs, phi, div u*, one solver scratch (+ masked scratch);
-    // shear-dependent: eta at cells and edges, gamma^2 work, u^{n-1}, the explicit remainder.
-    const double fields = 18.0 + (masked ? 1.0 : 0.0) + (constant_viscosity_ ? 0.0 : 14.0);
-    // FFT buffers (pressure + three Helmholtz), Krylov vectors, face flags and solid flags.
-    const double bytes = 8.0 * (fields * storage + 4.0 * cells + 6.0 * cells) + 4.0 * storage;
-    std::ostringstream what;
-    what << "a " << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2) << " grid";
-    require_memory("IncompressibleFlow", what.str(), bytes);
-    return g;
-  }
-
   static BoxBoundary validated(BoxBoundary bc) {
     bc.validate();
     return bc;
