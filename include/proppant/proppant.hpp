@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// Everything in proppant. Each layer also has its own umbrella header (proppant/<layer>.hpp).
+#include "proppant/analysis.hpp"
 #include "proppant/cfd.hpp"
 #include "proppant/core.hpp"
 #include "proppant/correlations.hpp"
