@@ -5,7 +5,9 @@
 // DEM walls d/4 inside the cyclic faces (4.2.1; --no-inner-walls makes the DEM periodic
 // instead); height 60d (--height-diameters); open ends p = 0 (4.8) or a closed column
 // (--column closed). Water-like fluid (rho_f 1000 kg/m^3, mu from --mu), particles d 0.4 mm,
-// rho_p 2650 kg/m^3 (4.3.1), E 5 MPa. Fluid at rest initially. Coupling: DirectForcing.
+// rho_p 2650 kg/m^3 (4.3.1), E 5 MPa, nu 0.45 (--youngs-modulus, --poisson-ratio: the
+// dissertation's quartz is 99 GPa, 0.06; the DEM step follows E). Fluid at rest initially.
+// Coupling: DirectForcing.
 //
 // One run (no --figure/--all/--quick):
 //   --case multi  (default) particles seeded at random to c in the initial region (the top
@@ -36,7 +38,8 @@
 // Usage: example_08_settling_column [--case multi|single] [--d-over-w X (0.8)] [--c Y (0.15)]
 //        [--mu MU (1e-3)] [--rho-p RHO (2650)] [--d D (4e-4)] [--column open|closed]
 //        [--no-inner-walls] [--length-diameters L (5)] [--height-diameters H (60)]
-//        [--wall-offset R] [--seed S (1)] [--t-end T (0.1 s)] [--cells-per-diameter N (8)]
+//        [--wall-offset R] [--youngs-modulus E (5e6)] [--poisson-ratio NU (0.45)] [--seed S (1)]
+//        [--t-end T (0.1 s)] [--cells-per-diameter N (8)]
 //        [--figure 4.2|4.3|4.4|4.6|4.8|4.9 | --all | --quick] [--processes K (2)] [--fresh]
 //        [--cached-only]
 //        [--no-plot] --out DIR
@@ -142,7 +145,12 @@ bool read_cached(const fs::path& file, std::vector<double>& row) {
   row.clear();
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
-  return row.size() == example08::case_columns().size();
+  const std::size_t n = example08::case_columns().size();
+  if (row.size() + 2 == n) {  // a result cached before E and nu were columns: the defaults
+    row.push_back(Case{}.youngs_modulus);
+    row.push_back(Case{}.poisson_ratio);
+  }
+  return row.size() == n;
 }
 
 struct FigureRun {
@@ -288,6 +296,9 @@ int run(int argc, char** argv) {
       .real("--height-diameters", k.height, "column height / d", 6.0, 1000.0)
       .real("--wall-offset", k.wall_offset, "single: centre 1.1 .. radii from the wall (0: centre plane)",
             0.0, 100.0)
+      .real("--youngs-modulus", k.youngs_modulus,
+            "particle Young's modulus [Pa] (the DEM step follows: 0.16 Rayleigh times)", 1e5, 1e12)
+      .real("--poisson-ratio", k.poisson_ratio, "particle Poisson ratio [-]", 0.0, 0.49)
       .integer("--seed", k.seed, "seed of the random seeding", 0, 1000000)
       .real("--t-end", k.t_end, "simulated time [s]", 0.0, 10.0)
       .integer("--cells-per-diameter", k.cells, "cells per particle diameter", 2, 64)

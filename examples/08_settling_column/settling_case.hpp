@@ -28,20 +28,22 @@ using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, coupling::
 
 /// One run. Defaults: the Figure 4.3 case (d/W 0.8, c 0.15, d 0.4 mm, rho_p 2650, water, open).
 struct Case {
-  bool single = false;       ///< one particle (4.2.2) instead of a seeded suspension
-  double d_over_w = 0.8;     ///< d/W [-]
-  double c = 0.15;           ///< target concentration of the initial region [-]
-  double d = 4e-4;           ///< particle diameter [m]
-  double rho_p = 2650.0;     ///< particle density [kg/m^3]
-  double mu = 1e-3;          ///< viscosity [Pa s]
-  bool closed = false;       ///< closed column (walls at top and bottom) instead of open ends
-  bool inner_walls = true;   ///< DEM walls d/4 inside the cyclic faces (4.2.1)
-  double wall_offset = 0.0;  ///< single: centre this many radii from the wall y = 0 (0: centre plane)
-  double length = 5.0;       ///< L/d (4.6: 5)
-  double height = 60.0;      ///< H/d (4.2.1: 60)
-  int cells = 8;             ///< cells per diameter
-  double t_end = 0.1;        ///< simulated time [s]
-  int seed = 1;              ///< seeding seed
+  bool single = false;          ///< one particle (4.2.2) instead of a seeded suspension
+  double d_over_w = 0.8;        ///< d/W [-]
+  double c = 0.15;              ///< target concentration of the initial region [-]
+  double d = 4e-4;              ///< particle diameter [m]
+  double rho_p = 2650.0;        ///< particle density [kg/m^3]
+  double mu = 1e-3;             ///< viscosity [Pa s]
+  bool closed = false;          ///< closed column (walls at top and bottom) instead of open ends
+  bool inner_walls = true;      ///< DEM walls d/4 inside the cyclic faces (4.2.1)
+  double wall_offset = 0.0;     ///< single: centre this many radii from the wall y = 0 (0: centre plane)
+  double length = 5.0;          ///< L/d (4.6: 5)
+  double height = 60.0;         ///< H/d (4.2.1: 60)
+  int cells = 8;                ///< cells per diameter
+  double t_end = 0.1;           ///< simulated time [s]
+  int seed = 1;                 ///< seeding seed
+  double youngs_modulus = 5e6;  ///< particle E [Pa] (soft sand; the dissertation's quartz: 99 GPa)
+  double poisson_ratio = 0.45;  ///< particle Poisson ratio [-] (quartz in the dissertation: 0.06)
 };
 
 /// What a run measured (velocities in m/s, positive downwards).
@@ -81,7 +83,9 @@ inline std::vector<std::string> case_columns() {
           "u_bird",
           "u_liu_5_1",
           "u_richardson_zaki",
-          "u_faxen_centre"};
+          "u_faxen_centre",
+          "youngs_modulus",
+          "poisson_ratio"};
 }
 inline std::vector<double> case_row(const Case& k, const Result& r) {
   return {k.single ? 1.0 : 0.0,
@@ -112,7 +116,9 @@ inline std::vector<double> case_row(const Case& k, const Result& r) {
           r.u_bird,
           r.u_liu,
           r.u_rz,
-          r.u_faxen};
+          r.u_faxen,
+          k.youngs_modulus,
+          k.poisson_ratio};
 }
 
 /// Shortest round-trip decimal.
@@ -132,6 +138,8 @@ inline std::string case_key(const Case& k) {
   }
   s += k.closed ? "_closed" : "_open";
   s += k.inner_walls ? "_inner" : "_periodic";
+  if (k.youngs_modulus != Case{}.youngs_modulus || k.poisson_ratio != Case{}.poisson_ratio)
+    s += "_E" + num(k.youngs_modulus) + "_nu" + num(k.poisson_ratio);  // the default keeps older keys
   return s;
 }
 
@@ -157,6 +165,8 @@ inline Result run_case(const Case& o, const std::filesystem::path& transient = {
   p.flow.density = gp.fluid_density;
   dem::Material m;
   m.density = o.rho_p;
+  m.youngs_modulus = o.youngs_modulus;
+  m.poisson_ratio = o.poisson_ratio;
   correlations::ParticleInFluid pf;
   pf.particle_diameter = d;
   pf.particle_density = o.rho_p;
