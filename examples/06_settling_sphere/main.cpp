@@ -116,6 +116,7 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
     io::CsvWriter ref(out / "reference.csv", {"terminal_velocity", "measured_peak"});
     ref.row({tc.terminal_velocity, tc.measured_peak});
   }
+  csv.flush();  // the plot script reads trajectory.csv while this writer is still open
   if (plot) io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", out);
   return 0;
 }
