@@ -30,12 +30,14 @@
 // yet, so the k-epsilon policy cannot be composed into the coupled run) and theta = 120 deg
 // (BranchedSlot takes theta in [15, 90]).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -77,6 +79,8 @@ struct Outcome {
   double cpu = 0.0, wall = 0.0;
   long steps = 0;
   std::size_t cells = 0;
+  std::array<long, 3> limit_count{};  ///< steps set by: fluid Courant, max_time_step, particle Courant
+  long long pressure_iterations = 0, momentum_iterations = 0;  ///< CG iterations, summed over steps
 };
 
 geometry::BranchedSlot make_slot(const Case& k) {
@@ -147,11 +151,59 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
                   static_cast<double>(c3.count), c3.mass});
     jam.sample(t, q.particles(), q.dem().domain());
   };
-  auto obs = std::tuple{record, solver::Progress(k.t_end)};
+  Outcome o;
+  // Which limit sets each coupled step (coupling/coupling_interval.hpp: dt = min(flow's stable
+  // step, particle_cfl h / max|v_p|); the flow's stable step = min(cfl / advective rate,
+  // max_time_step)): classified from the state the next step starts from, written to
+  // time_steps.csv with the step's CG iterations.
+  io::CsvWriter steps_csv(
+      out / "time_steps.csv",
+      {"t", "dt", "limit", "courant", "particle_speed", "pressure_iterations", "momentum_iterations",
+       "ux_max", "uy_max", "uz_max", "ix_ux", "jy_ux", "ix_uy", "jy_uy", "ix_uz", "jy_uz", "particles"});
+  int next_limit = 0;
+  std::array<double, 3> umax{};
+  std::array<Vec3, 3> uloc{};
+  double next_vmax = 0.0;
+  auto step_log = [&](const Solver& q, double t) {
+    if (q.steps() > 0) {
+      const auto& rep = q.flow().last_step();
+      const double dt = q.last_plan().fluid_step;
+      ++o.limit_count[static_cast<std::size_t>(next_limit)];
+      o.pressure_iterations += rep.pressure_iterations;
+      o.momentum_iterations += rep.momentum_iterations;
+      steps_csv.row({t, dt, static_cast<double>(next_limit), rep.courant, next_vmax,
+                     static_cast<double>(rep.pressure_iterations),
+                     static_cast<double>(rep.momentum_iterations), umax[0], umax[1], umax[2], uloc[0][0],
+                     uloc[0][1], uloc[1][0], uloc[1][1], uloc[2][0], uloc[2][1],
+                     static_cast<double>(q.particles().position.size())});
+    }
+    const double cap = q.params().flow.max_time_step, fluid_dt = q.flow().stable_time_step();
+    double vmax = 0.0;
+    for (const auto& v : q.particles().velocity) vmax = std::max(vmax, v.norm());
+    const double part = vmax > 0.0 ? q.params().interval.particle_cfl * q.geometry().grid().spacing(0) / vmax
+                                   : std::numeric_limits<double>::infinity();
+    next_limit = part < fluid_dt ? 2 : (fluid_dt < cap ? 0 : 1);
+    // Where the advective rate's maxima sit (the rate is sum_c max|u_c| / h).
+    const auto& g = q.flow().grid();
+    for (int c = 0; c < 3; ++c) {
+      umax[c] = 0.0;
+      const Index ni = g.cells(0) + (c == 0), nj = g.cells(1) + (c == 1), nk = g.cells(2);
+      for (Index kk = 0; kk < nk; ++kk)
+        for (Index j = 0; j < nj; ++j)
+          for (Index i = 0; i < ni; ++i) {
+            const double v = std::abs(q.flow().velocity(c)(i, j, kk));
+            if (v > umax[c]) {
+              umax[c] = v;
+              uloc[c] = Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(kk));
+            }
+          }
+    }
+    next_vmax = vmax;
+  };
+  auto obs = std::tuple{record, step_log, solver::Progress(k.t_end)};
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
   s.run(k.t_end, obs);
-  Outcome o;
   o.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   o.steps = s.steps();
@@ -163,6 +215,19 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   o.jam_time = jam.jammed() ? jam.jam_time() : -1.0;
   o.inserted = s.dem().insertion_report(0).inserted;
   o.split = flow_split(s.flow());
+  {
+    // u_x across the main slot on the face column nearest counter 1 (1 d before the branch),
+    // averaged over z: the flow peer's profile (bench/peers/openfoam/branched_slot_vs_openfoam.py).
+    const auto& g = s.flow().grid();
+    const double h = g.spacing(0);
+    const Index i = static_cast<Index>(std::lround((slot.opening_start() - k.d) / h));
+    io::CsvWriter prof(out / "profile_before_branch.csv", {"x", "y", "u"});
+    for (Index j = 0; j < static_cast<Index>(std::lround(slot.width1() / h)); ++j) {
+      double u = 0.0;
+      for (Index kk = 0; kk < g.cells(2); ++kk) u += s.flow().velocity(0)(i, j, kk);
+      prof.row({i * h, (j + 0.5) * h, u / static_cast<double>(g.cells(2))});
+    }
+  }
   o.mean_velocity = slot.mean_velocity();
   o.branch_velocity = k.beta * slot.mean_velocity() * slot.width1() / slot.width2();
   {
@@ -442,6 +507,9 @@ int run(int argc, char** argv) {
             << "PTC " << o.ptc.ptc << " +- " << o.ptc.standard_error << " (" << status_name(o.ptc.status)
             << "; " << o.ptc.note << "), n1 " << o.ptc.n1 << ", n3 " << o.ptc.n3
             << (o.jammed ? ", jammed" : ", not jammed") << "\n"
+            << "steps set by: fluid Courant " << o.limit_count[0] << ", max_time_step " << o.limit_count[1]
+            << ", particle Courant " << o.limit_count[2] << "; CG iterations: pressure "
+            << o.pressure_iterations << ", momentum " << o.momentum_iterations << "\n"
             << "CPU " << o.cpu << " s, wall " << o.wall << " s\n";
   if (!no_plot) io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", out);
   return 0;
