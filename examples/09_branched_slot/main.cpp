@@ -128,6 +128,9 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   const double u_ref = std::max(1.5 * slot.mean_velocity(),
                                 3.0 * k.beta * slot.mean_velocity() * slot.width1() / slot.width2());
   p.flow.max_time_step = std::min(1e-3, 0.5 * slot.grid().spacing(0) / u_ref);
+  // The branch walls are static: the immersed treatment (cfd/solid_mask.hpp) keeps the box FFT
+  // pressure solve direct (one solve per step instead of a masked CG of ~20 FFT solves).
+  p.flow.solid_treatment = cfd::SolidTreatment::immersed;
   const double r = 0.5 * k.d;
   // 0.8 x the DEM's own limit 0.2 min(Rayleigh, Hertz) (the Rayleigh time is the smaller here).
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
