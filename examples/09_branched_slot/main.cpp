@@ -17,7 +17,11 @@
 // writes DIR/counters.csv (t,n1,m1,n2,m2,n3,m3, every --sample s), DIR/ptc.csv
 // (beta,ptc,ptc_low,ptc_high,n1,n3,jammed: PTC (6.8) +- its regression standard error, the
 // too-few-particles rule of 6.2.3 applied; jammed: a bridge across the branch stood for 0.02 s,
-// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times) and DIR/counters.png.
+// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times), DIR/time_steps.csv (per
+// coupled step: dt, the limit that set it (0 fluid Courant, 1 max_time_step, 2 particle Courant),
+// the CG iterations, the velocity maxima and their faces), DIR/profile_before_branch.csv (u_x
+// across the main slot 1 d before the branch, z-averaged) and DIR/counters.png.
+// The walls use the immersed solid treatment (cfd/solid_mask.hpp): the box FFT pressure solve.
 // A figure:
 //   example_09_branched_slot --figure 6.3|6.4|6.5|6.8|6.9|6.10|6.11|6.12|6.13|6.14|6.15|6.16|all|tiny
 //       [--jobs K] [--seeds S] [--t-end T --cells-per-diameter N] --out DIR
