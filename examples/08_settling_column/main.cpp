@@ -299,6 +299,10 @@ int run(int argc, char** argv) {
       .real("--youngs-modulus", k.youngs_modulus,
             "particle Young's modulus [Pa] (the DEM step follows: 0.16 Rayleigh times)", 1e5, 1e12)
       .real("--poisson-ratio", k.poisson_ratio, "particle Poisson ratio [-]", 0.0, 0.49)
+      .real("--lubrication-min-gap", k.lubrication_min_gap,
+            "lubrication clamp h_min / a (0: the explicit-stability rule; the solver's default 1e-3)", 0.0,
+            0.5)
+      .text("--trace", k.trace, "one run: per-step diagnostics CSV (Courant, fastest particle, gaps)")
       .integer("--seed", k.seed, "seed of the random seeding", 0, 1000000)
       .real("--t-end", k.t_end, "simulated time [s]", 0.0, 10.0)
       .integer("--cells-per-diameter", k.cells, "cells per particle diameter", 2, 64)

@@ -28,23 +28,39 @@ using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, coupling::
 
 /// One run. Defaults: the Figure 4.3 case (d/W 0.8, c 0.15, d 0.4 mm, rho_p 2650, water, open).
 struct Case {
-  bool single = false;          ///< one particle (4.2.2) instead of a seeded suspension
-  double d_over_w = 0.8;        ///< d/W [-]
-  double c = 0.15;              ///< target concentration of the initial region [-]
-  double d = 4e-4;              ///< particle diameter [m]
-  double rho_p = 2650.0;        ///< particle density [kg/m^3]
-  double mu = 1e-3;             ///< viscosity [Pa s]
-  bool closed = false;          ///< closed column (walls at top and bottom) instead of open ends
-  bool inner_walls = true;      ///< DEM walls d/4 inside the cyclic faces (4.2.1)
-  double wall_offset = 0.0;     ///< single: centre this many radii from the wall y = 0 (0: centre plane)
-  double length = 5.0;          ///< L/d (4.6: 5)
-  double height = 60.0;         ///< H/d (4.2.1: 60)
-  int cells = 8;                ///< cells per diameter
-  double t_end = 0.1;           ///< simulated time [s]
-  int seed = 1;                 ///< seeding seed
-  double youngs_modulus = 5e6;  ///< particle E [Pa] (soft sand; the dissertation's quartz: 99 GPa)
-  double poisson_ratio = 0.45;  ///< particle Poisson ratio [-] (quartz in the dissertation: 0.06)
+  bool single = false;               ///< one particle (4.2.2) instead of a seeded suspension
+  double d_over_w = 0.8;             ///< d/W [-]
+  double c = 0.15;                   ///< target concentration of the initial region [-]
+  double d = 4e-4;                   ///< particle diameter [m]
+  double rho_p = 2650.0;             ///< particle density [kg/m^3]
+  double mu = 1e-3;                  ///< viscosity [Pa s]
+  bool closed = false;               ///< closed column (walls at top and bottom) instead of open ends
+  bool inner_walls = true;           ///< DEM walls d/4 inside the cyclic faces (4.2.1)
+  double wall_offset = 0.0;          ///< single: centre this many radii from the wall y = 0 (0: centre plane)
+  double length = 5.0;               ///< L/d (4.6: 5)
+  double height = 60.0;              ///< H/d (4.2.1: 60)
+  int cells = 8;                     ///< cells per diameter
+  double t_end = 0.1;                ///< simulated time [s]
+  int seed = 1;                      ///< seeding seed
+  double youngs_modulus = 5e6;       ///< particle E [Pa] (soft sand; the dissertation's quartz: 99 GPa)
+  double poisson_ratio = 0.45;       ///< particle Poisson ratio [-] (quartz in the dissertation: 0.06)
+  double lubrication_min_gap = 0.0;  ///< lubrication clamp h_min / a; 0: the explicit-stability rule
+  std::string trace;                 ///< per-step diagnostics CSV (not part of the case key)
 };
+
+/// The lubrication clamp h_min / a that keeps the held (explicit) lubrication force stable.
+/// The force F = c (v_rel . e) e is computed once per fluid step and held over its N DEM
+/// sub-steps, so it damps the normal relative velocity as explicit Euler: u -> (1 - c dt / m) u.
+/// For c dt / m > 1 it reverses u, for > 2 it amplifies it (docs/studies.md, chapter 4: the
+/// runs that stopped with the Courant alarm). The sphere-wall coefficient 6 pi mu a^2 (1/h - 1/h_c)
+/// with the sphere's mass m is the larger one (a pair of equal spheres: a quarter of it over
+/// m / 2), so c(h_min) dt_max / m <= 1 for every pair and wall:
+/// 1 / h_min = m / (6 pi mu a^2 dt_max) + 1 / h_c; never below the solver's default 1e-3 a.
+inline double stable_lubrication_min_gap(double a, double rho_p, double mu, double dt_max, double cutoff) {
+  const double m = rho_p * 4.0 / 3.0 * pi * a * a * a;
+  const double h_min = 1.0 / (m / (6.0 * pi * mu * a * a * dt_max) + 1.0 / cutoff);
+  return std::max(1e-3, h_min / a);
+}
 
 /// What a run measured (velocities in m/s, positive downwards).
 struct Result {
@@ -140,6 +156,7 @@ inline std::string case_key(const Case& k) {
   s += k.inner_walls ? "_inner" : "_periodic";
   if (k.youngs_modulus != Case{}.youngs_modulus || k.poisson_ratio != Case{}.poisson_ratio)
     s += "_E" + num(k.youngs_modulus) + "_nu" + num(k.poisson_ratio);  // the default keeps older keys
+  if (k.lubrication_min_gap > 0.0) s += "_lubmin" + num(k.lubrication_min_gap);
   return s;
 }
 
@@ -180,6 +197,10 @@ inline Result run_case(const Case& o, const std::filesystem::path& transient = {
   p.flow.max_time_step = std::min(0.25 * h / res.u_bird, 0.1 * tau_p);
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
   p.dem.gravity = col.gravity();
+  p.lubrication.min_gap_fraction = o.lubrication_min_gap > 0.0
+                                       ? o.lubrication_min_gap
+                                       : stable_lubrication_min_gap(r, o.rho_p, o.mu, p.flow.max_time_step,
+                                                                    p.lubrication.cutoff_cells * h);
   Solver s(col, rheology::Newtonian({o.mu}), {m}, p);
 
   auto sp = col.seeding();
@@ -232,7 +253,67 @@ inline Result run_case(const Case& o, const std::filesystem::path& transient = {
     }
     last_t = t;
   };
-  auto obs = std::tuple{record, solver::Progress(o.t_end)};
+  // Per-step diagnostics (--trace): the flow's Courant number and where its largest face
+  // velocity is, the fastest particle, the smallest gaps, and c dt / m of the lubrication force
+  // held over the step (c from the positions at its start).
+  std::unique_ptr<io::CsvWriter> trace;
+  if (!o.trace.empty())
+    trace = std::make_unique<io::CsvWriter>(
+        o.trace,
+        std::vector<std::string>{"t", "dt", "substeps", "courant", "u_max", "u_comp", "u_i", "u_j", "u_k",
+                                 "vp_max", "vp_index", "vp_x", "vp_y", "vp_z", "vp_wall_gap_over_a",
+                                 "min_wall_gap_over_a", "min_pair_gap_over_a", "lub_cdt_over_m"});
+  const auto walls = col.walls();
+  double lub_rate = 0.0, trace_t = 0.0;  // max c / m at the previous call
+  auto tracer = [&](const Solver& q, double t) {
+    if (!trace) return;
+    const auto& P = q.particles();
+    const double dt = t - trace_t;
+    trace_t = t;
+    double courant = 0.0, umax = 0.0;
+    Index ui[4] = {0, 0, 0, 0};
+    for (int c = 0; c < 3; ++c) {
+      const auto& f = q.flow().velocity(c);
+      double um = 0.0;
+      for (Index k = 0; k < f.nz(); ++k)
+        for (Index j = 0; j < f.ny(); ++j)
+          for (Index i = 0; i < f.nx(); ++i) {
+            const double a = std::abs(f(i, j, k));
+            um = std::max(um, a);
+            if (a > umax) {
+              umax = a;
+              ui[0] = c, ui[1] = i, ui[2] = j, ui[3] = k;
+            }
+          }
+      courant += um * dt / q.geometry().grid().spacing(c);
+    }
+    const std::size_t np = P.position.size();
+    double vp = -1.0, min_wall = 1e300, min_pair = 1e300, rate = 0.0, vp_gap = 0.0;
+    std::size_t iv = 0;
+    for (std::size_t i = 0; i < np; ++i) {
+      const double a = P.radius[i], mass = o.rho_p * 4.0 / 3.0 * pi * a * a * a;
+      double gw = 1e300;
+      for (const auto& w : walls) {
+        const dem::WallTouch tw = std::visit([&](const auto& x) { return x.closest(P.position[i]); }, w);
+        const double g = tw.distance - a;
+        gw = std::min(gw, g);
+        rate = std::max(rate, q.lubrication().wall_coefficient(o.mu, a, g) / mass);
+      }
+      min_wall = std::min(min_wall, gw / a);
+      if (P.velocity[i].norm() > vp) vp = P.velocity[i].norm(), iv = i, vp_gap = gw / a;
+      for (std::size_t j = i + 1; j < np; ++j) {
+        const double g = (P.position[j] - P.position[i]).norm() - a - P.radius[j];
+        min_pair = std::min(min_pair, g / a);
+        rate = std::max(rate, q.lubrication().pair_coefficient(o.mu, a, P.radius[j], g) / (0.5 * mass));
+      }
+    }
+    const Vec3 x = np > 0 ? P.position[iv] : Vec3::Zero();
+    trace->row({t, dt, static_cast<double>(q.last_plan().substeps), courant, umax, static_cast<double>(ui[0]),
+                static_cast<double>(ui[1]), static_cast<double>(ui[2]), static_cast<double>(ui[3]), vp,
+                static_cast<double>(iv), x.x(), x.y(), x.z(), vp_gap, min_wall, min_pair, lub_rate * dt});
+    lub_rate = rate;
+  };
+  auto obs = std::tuple{record, tracer, solver::Progress(o.t_end)};
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   s.run(o.t_end, obs);
