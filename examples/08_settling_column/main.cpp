@@ -7,7 +7,11 @@
 // (--column closed). Water-like fluid (rho_f 1000 kg/m^3, mu from --mu), particles d 0.4 mm,
 // rho_p 2650 kg/m^3 (4.3.1), E 5 MPa, nu 0.45 (--youngs-modulus, --poisson-ratio: the
 // dissertation's quartz is 99 GPa, 0.06; the DEM step follows E). Fluid at rest initially.
-// Coupling: DirectForcing.
+// Coupling: DirectForcing, with the solver's lubrication correction; its clamp h_min is the
+// explicit-stability value c(h_min) dt_max / m <= 1 (settling_case.hpp; --lubrication-min-gap F
+// sets h_min / a by hand, 1e-3 the solver's default). --trace FILE (one run) writes per step the
+// Courant number, the largest face velocity and its face, the fastest particle, the smallest
+// gaps and c dt / m of the held lubrication force.
 //
 // One run (no --figure/--all/--quick):
 //   --case multi  (default) particles seeded at random to c in the initial region (the top
@@ -39,7 +43,7 @@
 //        [--mu MU (1e-3)] [--rho-p RHO (2650)] [--d D (4e-4)] [--column open|closed]
 //        [--no-inner-walls] [--length-diameters L (5)] [--height-diameters H (60)]
 //        [--wall-offset R] [--youngs-modulus E (5e6)] [--poisson-ratio NU (0.45)] [--seed S (1)]
-//        [--t-end T (0.1 s)] [--cells-per-diameter N (8)]
+//        [--t-end T (0.1 s)] [--cells-per-diameter N (8)] [--lubrication-min-gap F] [--trace FILE]
 //        [--figure 4.2|4.3|4.4|4.6|4.8|4.9 | --all | --quick] [--processes K (2)] [--fresh]
 //        [--cached-only]
 //        [--no-plot] --out DIR

@@ -156,7 +156,8 @@ inline std::string case_key(const Case& k) {
   s += k.inner_walls ? "_inner" : "_periodic";
   if (k.youngs_modulus != Case{}.youngs_modulus || k.poisson_ratio != Case{}.poisson_ratio)
     s += "_E" + num(k.youngs_modulus) + "_nu" + num(k.poisson_ratio);  // the default keeps older keys
-  if (k.lubrication_min_gap > 0.0) s += "_lubmin" + num(k.lubrication_min_gap);
+  // The lubrication clamp: results cached before the stability rule (clamp 1e-3 a) do not match.
+  s += k.lubrication_min_gap > 0.0 ? "_lubmin" + num(k.lubrication_min_gap) : "_lubstable";
   return s;
 }
 
