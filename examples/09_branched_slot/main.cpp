@@ -41,6 +41,7 @@
 #include <tuple>
 #include <vector>
 
+#include "proppant/analysis/counter_tracking.hpp"
 #include "proppant/analysis/jamming.hpp"
 #include "proppant/analysis/ptc.hpp"
 #include "proppant/geometry/branched_slot.hpp"
@@ -71,12 +72,14 @@ struct Outcome {
   bool jammed = false;
   double jam_time = 0.0;
   long long inserted = 0;
-  double split = 0.0;          ///< branch outflow / inflow from the face fluxes at the end
+  double split = 0.0;          ///< branch outflow / inflow, time average over the run (fluid faces)
+  double split_end = 0.0;      ///< the same at the last step
   double branch_velocity = 0;  ///< <u_f> in the branch = beta Q / (W2 H) [m/s]
   double mean_velocity = 0;    ///< <u_f,x> at the inlet [m/s]
   double cpu = 0.0, wall = 0.0;
   long steps = 0;
   std::size_t cells = 0;
+  std::vector<analysis::CounterCrossing> crossings;  ///< counter 1 (Figure 6.7)
 };
 
 geometry::BranchedSlot make_slot(const Case& k) {
@@ -99,16 +102,23 @@ geometry::BranchedSlot make_slot(const Case& k) {
   return geometry::BranchedSlot(p);
 }
 
-/// The face fluxes of the solved flow: branch outlet (y_high) / inlet (x_low).
-template <class Flow>
-double flow_split(const Flow& flow) {
-  const auto& g = flow.grid();
+/// The face fluxes of the solved flow (per unit face area): inlet (x_low) and branch outlet
+/// (y_high), summed over the faces of fluid cells only.
+struct FaceFluxes {
   double in = 0, branch = 0;
+};
+template <class Flow>
+FaceFluxes face_fluxes(const Flow& flow) {
+  const auto& g = flow.grid();
+  FaceFluxes f;
+  const Index top = g.cells(1) - 1;
   for (Index k = 0; k < g.cells(2); ++k) {
-    for (Index j = 0; j < g.cells(1); ++j) in += flow.velocity(0)(0, j, k);
-    for (Index i = 0; i < g.cells(0); ++i) branch += flow.velocity(1)(i, g.cells(1), k);
+    for (Index j = 0; j < g.cells(1); ++j)
+      if (!flow.is_solid_cell(0, j, k)) f.in += flow.velocity(0)(0, j, k);
+    for (Index i = 0; i < g.cells(0); ++i)
+      if (!flow.is_solid_cell(i, top, k)) f.branch += flow.velocity(1)(i, g.cells(1), k);
   }
-  return in > 0 ? branch / in : 0.0;
+  return f;
 }
 
 template <class Fluid>
@@ -147,7 +157,17 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
                   static_cast<double>(c3.count), c3.mass});
     jam.sample(t, q.particles(), q.dem().domain());
   };
-  auto obs = std::tuple{record, solver::Progress(k.t_end)};
+  // Every step: the face fluxes (their time integrals give the run's split) and counter 1.
+  analysis::CounterOneTracker tracker(slot.opening_start() - k.d, slot.width1());
+  double q_in = 0.0, q_branch = 0.0, t_last = 0.0;
+  auto track = [&](const Solver& q, double t) {
+    const FaceFluxes f = face_fluxes(q.flow());
+    q_in += f.in * (t - t_last);
+    q_branch += f.branch * (t - t_last);
+    t_last = t;
+    tracker.sample(t, q.particles());
+  };
+  auto obs = std::tuple{record, track, solver::Progress(k.t_end)};
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
   s.run(k.t_end, obs);
@@ -162,7 +182,27 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   o.jammed = jam.jammed();
   o.jam_time = jam.jammed() ? jam.jam_time() : -1.0;
   o.inserted = s.dem().insertion_report(0).inserted;
-  o.split = flow_split(s.flow());
+  o.split = q_in > 0 ? q_branch / q_in : 0.0;
+  {
+    const FaceFluxes f = face_fluxes(s.flow());
+    o.split_end = f.in > 0 ? f.branch / f.in : 0.0;
+  }
+  o.crossings = tracker.crossings();
+  {
+    // The split with particles: time average and end value of the fluid faces' fluxes, and the
+    // PTC (6.8) against the measured split instead of the nominal beta.
+    io::CsvWriter c(out / "flow_split.csv", {"beta", "split_mean", "split_end", "ptc", "ptc_measured_split"});
+    c.row({k.beta, o.split, o.split_end, o.ptc.ptc, o.split > 0 ? o.ptc.ptc * k.beta / o.split : 0.0});
+  }
+  {
+    io::CsvWriter c(out / "counter1.csv", {"order", "id", "t", "x", "y", "z", "vx", "vy", "vz", "fate"});
+    for (std::size_t i = 0; i < o.crossings.size(); ++i) {
+      const auto& x = o.crossings[i];
+      c.row({static_cast<double>(i), static_cast<double>(x.id), x.time, x.position[0], x.position[1],
+             x.position[2], x.velocity[0], x.velocity[1], x.velocity[2],
+             static_cast<double>(static_cast<int>(x.fate))});
+    }
+  }
   o.mean_velocity = slot.mean_velocity();
   o.branch_velocity = k.beta * slot.mean_velocity() * slot.width1() / slot.width2();
   {
@@ -217,6 +257,11 @@ std::vector<Case> figure_cases(const std::string& f, const Case& base, int seeds
   const int s1 = seeds > 0 ? seeds : 1;
   if (f == "tiny") {
     over_betas(base, {0.2, 0.05}, 1);
+  } else if (f == "6.7") {  // 6.3.3: Re_s 2000, mu 5e-4, beta 0.2 and 0.05 (PTC 1.0 and 1.3)
+    Case k = base;
+    k.re_s = 2000.0;
+    k.mu = 5e-4;
+    over_betas(k, {0.2, 0.05}, s1);
   } else if (f == "6.3") {
     over_betas(base, table_6_1_betas, seeds > 0 ? seeds : 3);
   } else if (f == "6.4" || f == "6.5") {
@@ -226,7 +271,7 @@ std::vector<Case> figure_cases(const std::string& f, const Case& base, int seeds
       over_betas(k, {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}, s1);
     }
   } else if (f == "6.8" || f == "6.9") {
-    for (double th : {60.0, 90.0}) {  // 120 deg: not available (BranchedSlot: theta in [15, 90])
+    for (double th : {60.0, 90.0, 120.0}) {
       Case k = base;
       k.theta_deg = th;
       over_betas(k, table_6_1_betas, s1);
@@ -294,6 +339,7 @@ const std::vector<std::string> figure_columns{"case",
                                               "jam_time",
                                               "inserted",
                                               "split",
+                                              "split_end",
                                               "mean_velocity",
                                               "branch_velocity"};
 
@@ -303,11 +349,17 @@ struct Ranks {
   std::vector<std::string> argv;  ///< the command line, run again by worker processes
 };
 
+/// Figure 6.7's rows: one per counter-1 crossing (fate 0 unresolved, 1 branch, 2 main slot).
+const std::vector<std::string> crossing_columns{"case",   "beta",  "re_s",  "mu",  "seed", "ptc",
+                                                "ptc_se", "split", "order", "id",  "t",    "y",
+                                                "z",      "vx",    "vy",    "fate"};
+
 int run_figure(const std::string& f, const Case& base, int seeds, int jobs, const std::filesystem::path& out,
                bool plot, Ranks ranks) {
   const auto cases = figure_cases(f, base, seeds);
+  const bool crossings = f == "6.7";
   io::SweepSpec spec;
-  spec.columns = figure_columns;
+  spec.columns = crossings ? crossing_columns : figure_columns;
   spec.cases = cases.size();
   spec.base_seed = 0;
   const std::filesystem::path case_dir = out / ("figure_" + f + "_cases");
@@ -322,6 +374,17 @@ int run_figure(const std::string& f, const Case& base, int seeds, int jobs, cons
         "(%s, n3 %lld)%s, %.1f s CPU, %ld steps\n",
         f.c_str(), sc.index, k.beta, k.re_s, k.d_over_w2, k.theta_deg, k.c, k.d, k.rho_p, k.rheology.c_str(),
         k.seed, o.ptc.ptc, status_name(o.ptc.status), o.ptc.n3, o.jammed ? ", jammed" : "", o.cpu, o.steps);
+    if (crossings) {
+      io::SweepRows rows;
+      for (std::size_t i = 0; i < o.crossings.size(); ++i) {
+        const auto& x = o.crossings[i];
+        rows.push_back({static_cast<double>(sc.index), k.beta, k.re_s, k.mu, static_cast<double>(k.seed),
+                        o.ptc.ptc, o.ptc.standard_error, o.split, static_cast<double>(i),
+                        static_cast<double>(x.id), x.time, x.position[1], x.position[2], x.velocity[0],
+                        x.velocity[1], static_cast<double>(static_cast<int>(x.fate))});
+      }
+      return rows;
+    }
     return {{static_cast<double>(sc.index),
              k.beta,
              k.re_s,
@@ -343,6 +406,7 @@ int run_figure(const std::string& f, const Case& base, int seeds, int jobs, cons
              o.jam_time,
              static_cast<double>(o.inserted),
              o.split,
+             o.split_end,
              o.mean_velocity,
              o.branch_velocity}};
   };
@@ -365,7 +429,9 @@ int run_figure(const std::string& f, const Case& base, int seeds, int jobs, cons
     status = report.exit_status();
   }
   if (root && plot && !io::in_sweep_worker())
-    io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot_figure.py", csv);
+    io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) /
+                            (crossings ? "plot_figure_6_7.py" : "plot_figure.py"),
+                        csv);
   return status;
 }
 
@@ -379,7 +445,7 @@ int run(int argc, char** argv) {
   args.real("--beta", k.beta, "fraction of the fluid entering the branch", 1e-4, 0.9)
       .real("--re-s", k.re_s, "slot Reynolds number (6.9), laminar cases only", 1.0, 2800.0)
       .real("--d-over-w2", k.d_over_w2, "particle diameter / branch width", 0.05, 1.0)
-      .real("--theta-deg", k.theta_deg, "branch angle [deg]", 15.0, 90.0)
+      .real("--theta-deg", k.theta_deg, "branch angle [deg]", 15.0, 135.0)
       .choice("--rheology", k.rheology, {"newtonian", "power-law"}, "fluid")
       .real("--n", k.n, "power-law flow index", 0.05, 1.95)
       .real("--K", k.K, "power-law consistency [Pa s^n]", 1e-6, 1e3)
@@ -393,8 +459,8 @@ int run(int argc, char** argv) {
       .integer("--cells-per-diameter", k.cells_per_d, "fluid cells per particle diameter", 1, 64)
       .flag("--lubrication", k.lubrication, "add the sub-grid lubrication correction")
       .choice("--figure", figure,
-              {"6.3", "6.4", "6.5", "6.8", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15", "6.16",
-               "all", "tiny"},
+              {"6.3", "6.4", "6.5", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15",
+               "6.16", "all", "tiny"},
               "run a figure's cases instead of one run")
       .integer("--seeds", seeds, "seeds per case of a figure (0: the figure's own)", 0, 100)
       .integer("--jobs", jobs, "worker processes for a figure (without mpirun)", 1, 256)
@@ -420,7 +486,7 @@ int run(int argc, char** argv) {
 #endif
     if (figure != "all") return run_figure(figure, k, seeds, jobs, out, !no_plot, ranks);
     int status = 0;
-    for (const char* f : {"6.3", "6.4", "6.8", "6.10", "6.12", "6.13", "6.14", "6.15", "6.16"})
+    for (const char* f : {"6.3", "6.4", "6.7", "6.8", "6.10", "6.12", "6.13", "6.14", "6.15", "6.16"})
       status |= run_figure(f, k, seeds, jobs, out, !no_plot, ranks);
     return status;
   }
@@ -428,9 +494,9 @@ int run(int argc, char** argv) {
   {
     io::CsvWriter sm(out / "run_summary.csv",
                      {"beta", "re_s", "cells_per_diameter", "cells", "t_end", "steps", "inserted", "split",
-                      "ptc", "ptc_se", "status", "n1", "n3", "jammed", "cpu_s", "wall_s"});
+                      "split_end", "ptc", "ptc_se", "status", "n1", "n3", "jammed", "cpu_s", "wall_s"});
     sm.row({k.beta, k.re_s, static_cast<double>(k.cells_per_d), static_cast<double>(o.cells), k.t_end,
-            static_cast<double>(o.steps), static_cast<double>(o.inserted), o.split, o.ptc.ptc,
+            static_cast<double>(o.steps), static_cast<double>(o.inserted), o.split, o.split_end, o.ptc.ptc,
             o.ptc.standard_error, static_cast<double>(static_cast<int>(o.ptc.status)),
             static_cast<double>(o.ptc.n1), static_cast<double>(o.ptc.n3), o.jammed ? 1.0 : 0.0, o.cpu,
             o.wall});
@@ -438,7 +504,8 @@ int run(int argc, char** argv) {
   std::cout << "branched slot: beta " << k.beta << ", Re_s " << k.re_s << ", d/W2 " << k.d_over_w2
             << ", theta " << k.theta_deg << ", " << k.rheology << ", seed " << k.seed << ", " << k.cells_per_d
             << " cells/d (" << o.cells << " cells), t_end " << k.t_end << " s: " << o.steps << " steps, "
-            << o.inserted << " inserted, split " << o.split << "\n"
+            << o.inserted << " inserted, split " << o.split << " (time average of the fluid faces; "
+            << o.split_end << " at the end)\n"
             << "PTC " << o.ptc.ptc << " +- " << o.ptc.standard_error << " (" << status_name(o.ptc.status)
             << "; " << o.ptc.note << "), n1 " << o.ptc.n1 << ", n3 " << o.ptc.n3
             << (o.jammed ? ", jammed" : ", not jammed") << "\n"

@@ -179,6 +179,71 @@ TEST_CASE("Branched slot flow: exactly beta of the inflow leaves through the bra
   }
 }
 
+TEST_CASE("Branched slot at theta 120 deg: the branch leans upstream, beta of the inflow leaves through it",
+          "[geometry][branched-slot][flow]") {
+  // Figure 6.8's third orientation. The fluid region, walls and counter 3 follow the axis
+  // t = (cos theta, sin theta), now pointing upstream; the entrance corner furthest along t is
+  // the upstream one, so counter 3 lies 2 d along t from it. Reference for the split: continuity,
+  // as for 60 deg (the issue's 0.5 %).
+  auto p = small();
+  p.theta_deg = 120.0;
+  const double d = p.particle_diameter;
+  for (const double beta : {0.2, 0.05}) {
+    p.branch_fraction = beta;
+    const BranchedSlot s(p);
+    cfd::FlowParams fp;
+    fp.density = p.fluid_density;
+    cfd::IncompressibleFlow flow(s.grid(), s.boundary(), rheology::Newtonian({p.consistency}), fp,
+                                 s.solid_mask());
+    for (int k = 0; k < 30; ++k) flow.step();
+    const Fluxes f = fluxes(flow, s.grid().cells(1) - 3);
+    INFO("beta " << beta << ": inlet " << f.inlet << ", outlet 1 " << f.outlet1 << ", branch " << f.outlet2
+                 << ", cut " << f.branch_cut);
+    CHECK(f.inlet > 0.0);
+    CHECK_THAT(f.outlet2 / f.inlet, WithinRel(beta, 0.005));
+    CHECK_THAT(f.branch_cut / f.inlet, WithinRel(beta, 0.005));
+    CHECK(flow.relative_divergence() < 1e-8);
+    std::printf("branched slot split (theta 120, beta %.2f): %.8f (error %.2e)\n", beta, f.outlet2 / f.inlet,
+                std::abs(f.outlet2 / f.inlet / beta - 1.0));
+  }
+  const BranchedSlot s(p);
+  const double th = 2.0 * std::numbers::pi / 3.0, w1 = s.width1();
+  const Vec3 t(std::cos(th), std::sin(th), 0), n(std::sin(th), -std::cos(th), 0);
+  REQUIRE(t.x() < 0.0);
+  // The branch's mid-line 3 d along the axis is fluid and upstream of the opening; one opening
+  // length to either side is solid.
+  const Vec3 mid = Vec3(s.opening_start(), w1, 0) + 3 * d * t + 0.5 * s.width2() * n;
+  CHECK(mid.x() < s.opening_end());
+  CHECK(s.fluid_distance(mid) > 0.4 * s.width2());
+  const double opening = s.opening_end() - s.opening_start();
+  CHECK(s.fluid_distance(mid + Vec3(opening, 0, 0)) < 0.0);
+  CHECK(s.fluid_distance(mid - Vec3(opening, 0, 0)) < 0.0);
+  // Walls W2 apart across the axis; counter 3 2 d along t from the upstream corner, inside the
+  // branch, crossed in + by a particle moving up the branch, and below the box top.
+  const auto walls = s.walls();
+  const auto& up = std::get<dem::PolygonWall>(walls[2]);
+  const auto& down = std::get<dem::PolygonWall>(walls[3]);
+  const Vec3 on_axis = Vec3(s.opening_start(), w1, 0.4 * d) + 4 * d * t + 0.5 * s.width2() * n;
+  CHECK_THAT(up.closest(on_axis).distance + down.closest(on_axis).distance, WithinRel(s.width2(), 1e-9));
+  CHECK_THAT(s.branch_counter_distance(), WithinRel(2.0 * d, 1e-12));
+  const auto c = s.counters();
+  const Vec3 on3 =
+      Vec3(s.opening_start(), w1, 0.4 * d) + s.branch_counter_distance() * t + 0.5 * s.width2() * n;
+  CHECK(c[2].crossing(on3 - 1e-5 * t, on3 + 1e-5 * t) == 1);
+  CHECK(s.fluid_distance(on3) > 0.0);
+  CHECK(on3.y() > w1 + d);
+  // Both ends of counter 3's segment across the branch lie past the entrance (y > W1 + d / 2)
+  // and inside the box.
+  const Vec3 end3 = Vec3(s.opening_start(), w1, 0) + s.branch_counter_distance() * t + s.width2() * n;
+  CHECK(end3.y() > w1 + 0.5 * d);
+  CHECK(end3.y() < s.grid().length(1));
+  // The upstream lean may not reach the inlet: a long branch at 135 deg is refused, naming theta.
+  auto q = p;
+  q.theta_deg = 135.0;
+  q.branch_length_over_d = 10.0;
+  CHECK_THROWS_WITH(BranchedSlot(q), Catch::Contains("theta_deg"));
+}
+
 TEST_CASE("Branched slot DEM side: polygon walls with the opening, the insertion region and three counters",
           "[geometry][branched-slot][dem]") {
   const BranchedSlot s;
@@ -247,7 +312,7 @@ TEST_CASE("Branched slot parameters are validated, naming the parameter",
   fuzz.positive("particle_diameter", &P::particle_diameter)
       .invalid_values("d_over_w1", &P::d_over_w1, {0.0, 1.0, -0.1, 1.5})
       .invalid_values("d_over_w2", &P::d_over_w2, {0.0, 1.0 + 1e-9, -0.1, 2.0})
-      .in_range("theta_deg", &P::theta_deg, 15.0, 90.0)
+      .in_range("theta_deg", &P::theta_deg, 15.0, 135.0)
       .invalid_values("concentration", &P::concentration, {-0.01, 0.63, 1.0})
       .positive("slot_reynolds", &P::slot_reynolds)
       .invalid_values("branch_fraction", &P::branch_fraction, {0.0, 1.0, -0.1, 2.0})

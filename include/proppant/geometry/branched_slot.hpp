@@ -3,7 +3,8 @@
 /// `BranchedSlot`: the branched slot of the dissertation's chapter 6 (section 6.2.1, Figure 6.1,
 /// Table 6.1): a main slot of width W1 (x along it, walls normal to y at y = 0 and y = W1,
 /// periodic in z over the height H = 2 d, eq. 6.6) with a branch of width W2 leaving its upper
-/// wall at angle theta, leaning downstream.
+/// wall at angle theta to the main slot's flow direction: leaning downstream for theta < 90 deg,
+/// upstream for theta > 90 deg (Figure 6.8's 120 deg).
 ///
 /// Layout (all lengths in particle diameters d unless stated):
 ///     x_b = upstream_length           upstream corner of the branch opening on y = W1
@@ -65,7 +66,7 @@ struct BranchedSlotParams {
   double particle_diameter = 4e-4;                  ///< d [m], > 0
   double d_over_w1 = 0.1;                           ///< d / W1 [-], in (0, 1)
   double d_over_w2 = 0.2;                           ///< d / W2 [-], in (0, 1]
-  double theta_deg = 60.0;                          ///< branch angle theta [deg], in [15, 90]
+  double theta_deg = 60.0;                          ///< branch angle theta [deg], in [15, 135]
   double concentration = 0.15;                      ///< c [-], in [0, 0.63)
   double slot_reynolds = 1000.0;                    ///< Re_s (6.9) [-], > 0
   double branch_fraction = 0.2;                     ///< beta [-], in (0, 1)
@@ -182,8 +183,12 @@ class BranchedSlot {
             across_slot(opening_end() + 2.0 * d, dem::CounterAction::count_and_delete),
             dem::PlaneCounter({base, base + up, far + up, far}, dem::CounterAction::count_and_delete)};
   }
-  /// Distance of counter 3 along the branch axis from the opening's upstream corner [m].
-  double branch_counter_distance() const { return width2() / std::tan(theta()) + 2.0 * diameter(); }
+  /// Distance of counter 3 along the branch axis from the opening's upstream corner [m]: 2 d past
+  /// the entrance corner furthest along the axis (the downstream one for theta < 90 deg, which
+  /// lies W2 / tan(theta) along it; the upstream one for theta >= 90 deg).
+  double branch_counter_distance() const {
+    return std::max(0.0, width2() / std::tan(theta())) + 2.0 * diameter();
+  }
 
   /// The inlet and outlet-1 velocities at a face point x [m] (zero outside the main slot).
   const cfd::Inflow& inlet() const { return inlet_; }
@@ -195,7 +200,7 @@ class BranchedSlot {
     require_positive(who, "particle_diameter", p.particle_diameter);
     require_in_range(who, "d_over_w1", p.d_over_w1, 0.0, 1.0, Bound::open, Bound::open);
     require_in_range(who, "d_over_w2", p.d_over_w2, 0.0, 1.0, Bound::open, Bound::closed);
-    require_in_range(who, "theta_deg", p.theta_deg, 15.0, 90.0);
+    require_in_range(who, "theta_deg", p.theta_deg, 15.0, 135.0);
     require_in_range(who, "concentration", p.concentration, 0.0, 0.63, Bound::closed, Bound::open);
     require_positive(who, "slot_reynolds", p.slot_reynolds);
     require_in_range(who, "branch_fraction", p.branch_fraction, 0.0, 1.0, Bound::open, Bound::open);
@@ -214,6 +219,11 @@ class BranchedSlot {
     require_in_range(who, "insert_far_over_d", p.insert_far_over_d, p.insert_near_over_d + 1.0, 1e6);
     require_in_range(who, "upstream_length_over_d", p.upstream_length_over_d, p.insert_far_over_d, 1e6);
     require_in_range(who, "downstream_length_over_d", p.downstream_length_over_d, 2.0 + 0.5, 1e6);
+    // A branch leaning upstream (theta > 90 deg) must end at least d downstream of the inlet.
+    const double lean = p.branch_length_over_d * std::cos(p.theta_deg * std::numbers::pi / 180.0);
+    if (p.upstream_length_over_d + lean < 1.0)
+      throw_invalid(who, "theta_deg (the branch leaning upstream reaches the inlet)", p.theta_deg,
+                    "angles with upstream_length_over_d + branch_length_over_d cos(theta) >= 1");
     const double n = p.cells_per_diameter;
     auto whole = [&](const char* what, double cells) {
       if (std::abs(cells - std::round(cells)) > 1e-6)
