@@ -13,6 +13,18 @@ if(PROPPANT_BUILD_TESTS)
            COMMAND example_09_branched_slot ${_tiny} --jobs 2 --out ${_out}/procs2)
   set_tests_properties("example:09_branched_slot:figure tiny, 2 processes" PROPERTIES FIXTURES_SETUP ex09_procs2
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The tiny run's flow bookkeeping closes (inlet + inflow through the mask's solid faces = outlets).
+  set_tests_properties("example:09_branched_slot" PROPERTIES FIXTURES_SETUP ex09_tiny)
+  add_test(NAME "example:09_branched_slot:flow bookkeeping closes"
+           COMMAND ${CMAKE_COMMAND} -DCSV=${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot/flow_split.csv -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_flow_split.cmake)
+  set_tests_properties("example:09_branched_slot:flow bookkeeping closes" PROPERTIES FIXTURES_REQUIRED ex09_tiny)
+  # Figure 6.7's sweep returns one row per counter-1 crossing (a variable number per case).
+  add_test(NAME "example:09_branched_slot:figure 6.7, counter-1 crossings"
+           COMMAND example_09_branched_slot --figure 6.7 --cells-per-diameter 2 --t-end 0.02 --no-plot
+                   --out ${_out}/fig67)
+  set_tests_properties("example:09_branched_slot:figure 6.7, counter-1 crossings" PROPERTIES
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   if(TARGET proppant::mpi)
     # Configured with MPI: the mpirun run must exist and pass (a missing mpiexec fails here, loudly).
     if(NOT MPIEXEC_EXECUTABLE)

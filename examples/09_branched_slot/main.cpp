@@ -17,18 +17,22 @@
 // writes DIR/counters.csv (t,n1,m1,n2,m2,n3,m3, every --sample s), DIR/ptc.csv
 // (beta,ptc,ptc_low,ptc_high,n1,n3,jammed: PTC (6.8) +- its regression standard error, the
 // too-few-particles rule of 6.2.3 applied; jammed: a bridge across the branch stood for 0.02 s,
-// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times) and DIR/counters.png.
+// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times), DIR/flow_split.csv (the
+// split as the time average of the fluid faces' fluxes and at the end, and the PTC against it),
+// DIR/counter1.csv (each particle at counter 1 with its fate: 1 branch, 2 main slot, 0 still in
+// the domain; analysis/counter_tracking.hpp) and DIR/counters.png.
 // A figure:
-//   example_09_branched_slot --figure 6.3|6.4|6.5|6.8|6.9|6.10|6.11|6.12|6.13|6.14|6.15|6.16|all|tiny
+//   example_09_branched_slot --figure 6.3|6.4|6.5|6.7|6.8|6.9|6.10|6.11|6.12|6.13|6.14|6.15|6.16|all|tiny
 //       [--jobs K] [--seeds S] [--t-end T --cells-per-diameter N] --out DIR
 // runs that figure's cases (a sweep: io/sweep.hpp in K processes, or over MPI ranks with
 // `mpirun -n K` when built with MPI) and writes DIR/figure_<F>.csv (one row per case, in case
 // order: byte-identical for any K) and DIR/figure_<F>.png; each case's counters.csv and ptc.csv
 // go to DIR/figure_<F>_cases/case_<i>/. Figures 6.5, 6.9 and 6.11 are drawn from the cases of
-// 6.4, 6.8 and 6.10. `tiny` is the two-case test sweep of ctest.
+// 6.4, 6.8 and 6.10. Figure 6.7 (6.3.3: Re_s 2000, mu 5e-4, beta 0.2 and 0.05) writes one row per
+// counter-1 crossing and plot_figure_6_7.py draws the particles' velocities against y, marked by
+// fate. `tiny` is the two-case test sweep of ctest.
 // Not available (docs/studies.md): Re_s 4000 and 8000 (ResolvedSolver has no turbulence slot
-// yet, so the k-epsilon policy cannot be composed into the coupled run) and theta = 120 deg
-// (BranchedSlot takes theta in [15, 90]).
+// yet, so the k-epsilon policy cannot be composed into the coupled run).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -102,21 +106,35 @@ geometry::BranchedSlot make_slot(const Case& k) {
   return geometry::BranchedSlot(p);
 }
 
-/// The face fluxes of the solved flow (per unit face area): inlet (x_low) and branch outlet
-/// (y_high), summed over the faces of fluid cells only.
+/// The face fluxes of the solved flow (per unit face area): inlet (x_low), outlet 1 (x_high) and
+/// branch outlet (y_high), summed over the faces of fluid cells only, and the net flux into the
+/// fluid through the faces between fluid and solid cells of the static mask (0 without particles;
+/// with them the direct forcing's markers near a wall write these faces, docs/studies.md).
+/// Continuity of the fluid cells: in + wall_in = out1 + branch.
 struct FaceFluxes {
-  double in = 0, branch = 0;
+  double in = 0, out1 = 0, branch = 0, wall_in = 0;
 };
 template <class Flow>
 FaceFluxes face_fluxes(const Flow& flow) {
   const auto& g = flow.grid();
   FaceFluxes f;
   const Index top = g.cells(1) - 1;
+  const Index nx = g.cells(0), ny = g.cells(1);
   for (Index k = 0; k < g.cells(2); ++k) {
-    for (Index j = 0; j < g.cells(1); ++j)
+    for (Index j = 0; j < ny; ++j) {
       if (!flow.is_solid_cell(0, j, k)) f.in += flow.velocity(0)(0, j, k);
-    for (Index i = 0; i < g.cells(0); ++i)
-      if (!flow.is_solid_cell(i, top, k)) f.branch += flow.velocity(1)(i, g.cells(1), k);
+      if (!flow.is_solid_cell(nx - 1, j, k)) f.out1 += flow.velocity(0)(nx, j, k);
+    }
+    for (Index i = 0; i < nx; ++i)
+      if (!flow.is_solid_cell(i, top, k)) f.branch += flow.velocity(1)(i, ny, k);
+    for (Index j = 0; j < ny; ++j)
+      for (Index i = 0; i < nx; ++i) {
+        if (flow.is_solid_cell(i, j, k)) continue;
+        if (i > 0 && flow.is_solid_cell(i - 1, j, k)) f.wall_in += flow.velocity(0)(i, j, k);
+        if (i + 1 < nx && flow.is_solid_cell(i + 1, j, k)) f.wall_in -= flow.velocity(0)(i + 1, j, k);
+        if (j > 0 && flow.is_solid_cell(i, j - 1, k)) f.wall_in += flow.velocity(1)(i, j, k);
+        if (j + 1 < ny && flow.is_solid_cell(i, j + 1, k)) f.wall_in -= flow.velocity(1)(i, j + 1, k);
+      }
   }
   return f;
 }
@@ -159,11 +177,14 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   };
   // Every step: the face fluxes (their time integrals give the run's split) and counter 1.
   analysis::CounterOneTracker tracker(slot.opening_start() - k.d, slot.width1());
-  double q_in = 0.0, q_branch = 0.0, t_last = 0.0;
+  double q_in = 0.0, q_branch = 0.0, q_wall = 0.0, worst_balance = 0.0, t_last = 0.0;
   auto track = [&](const Solver& q, double t) {
     const FaceFluxes f = face_fluxes(q.flow());
     q_in += f.in * (t - t_last);
     q_branch += f.branch * (t - t_last);
+    q_wall += f.wall_in * (t - t_last);
+    if (f.in > 0)
+      worst_balance = std::max(worst_balance, std::abs(f.in + f.wall_in - f.out1 - f.branch) / f.in);
     t_last = t;
     tracker.sample(t, q.particles());
   };
@@ -191,8 +212,12 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   {
     // The split with particles: time average and end value of the fluid faces' fluxes, and the
     // PTC (6.8) against the measured split instead of the nominal beta.
-    io::CsvWriter c(out / "flow_split.csv", {"beta", "split_mean", "split_end", "ptc", "ptc_measured_split"});
-    c.row({k.beta, o.split, o.split_end, o.ptc.ptc, o.split > 0 ? o.ptc.ptc * k.beta / o.split : 0.0});
+    // wall_in_mean: the time-averaged inflow through the mask's solid faces / the inlet's;
+    // balance_error: the largest |in + wall_in - out1 - branch| / in over the steps.
+    io::CsvWriter c(out / "flow_split.csv", {"beta", "split_mean", "split_end", "wall_in_mean",
+                                             "balance_error", "ptc", "ptc_measured_split"});
+    c.row({k.beta, o.split, o.split_end, q_in > 0 ? q_wall / q_in : 0.0, worst_balance, o.ptc.ptc,
+           o.split > 0 ? o.ptc.ptc * k.beta / o.split : 0.0});
   }
   {
     io::CsvWriter c(out / "counter1.csv", {"order", "id", "t", "x", "y", "z", "vx", "vy", "vz", "fate"});

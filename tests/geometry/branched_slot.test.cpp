@@ -223,7 +223,9 @@ TEST_CASE("Branched slot at theta 120 deg: the branch leans upstream, beta of th
   const auto walls = s.walls();
   const auto& up = std::get<dem::PolygonWall>(walls[2]);
   const auto& down = std::get<dem::PolygonWall>(walls[3]);
-  const Vec3 on_axis = Vec3(s.opening_start(), w1, 0.4 * d) + 4 * d * t + 0.5 * s.width2() * n;
+  // 1.5 d along t from the upstream corner is 1.5 d + W2 |cot(theta)| = 4.4 d from the downstream
+  // one: within both walls' 5 d.
+  const Vec3 on_axis = Vec3(s.opening_start(), w1, 0.4 * d) + 1.5 * d * t + 0.5 * s.width2() * n;
   CHECK_THAT(up.closest(on_axis).distance + down.closest(on_axis).distance, WithinRel(s.width2(), 1e-9));
   CHECK_THAT(s.branch_counter_distance(), WithinRel(2.0 * d, 1e-12));
   const auto c = s.counters();
