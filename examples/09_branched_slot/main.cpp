@@ -183,7 +183,7 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
     q_in += f.in * (t - t_last);
     q_branch += f.branch * (t - t_last);
     q_wall += f.wall_in * (t - t_last);
-    if (f.in > 0)
+    if (q.steps() > 0 && f.in > 0)  // not the initial field (the branch at rest, not projected)
       worst_balance = std::max(worst_balance, std::abs(f.in + f.wall_in - f.out1 - f.branch) / f.in);
     t_last = t;
     tracker.sample(t, q.particles());
