@@ -193,6 +193,9 @@ TEST_CASE("Branched slot at theta 120 deg: the branch leans upstream, beta of th
     const BranchedSlot s(p);
     cfd::FlowParams fp;
     fp.density = p.fluid_density;
+    // From rest, the first step's flow into the upstream-leaning branch exceeds the Courant limit
+    // at the adaptive step of the at-rest field: cap it (the split is set by continuity each step).
+    fp.max_time_step = 1e-4;
     cfd::IncompressibleFlow flow(s.grid(), s.boundary(), rheology::Newtonian({p.consistency}), fp,
                                  s.solid_mask());
     for (int k = 0; k < 30; ++k) flow.step();
