@@ -17,10 +17,15 @@
 // writes DIR/counters.csv (t,n1,m1,n2,m2,n3,m3, every --sample s), DIR/ptc.csv
 // (beta,ptc,ptc_low,ptc_high,n1,n3,jammed: PTC (6.8) +- its regression standard error, the
 // too-few-particles rule of 6.2.3 applied; jammed: a bridge across the branch stood for 0.02 s,
-// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times), DIR/flow_split.csv (the
-// split as the time average of the fluid faces' fluxes and at the end, and the PTC against it),
-// DIR/counter1.csv (each particle at counter 1 with its fate: 1 branch, 2 main slot, 0 still in
-// the domain; analysis/counter_tracking.hpp) and DIR/counters.png.
+// analysis/jamming.hpp), DIR/run_summary.csv (the flow split, times), DIR/time_steps.csv (per
+// coupled step: dt, the limit that set it (0 fluid Courant, 1 max_time_step, 2 particle Courant),
+// the CG iterations, the velocity maxima and their faces), DIR/profile_before_branch.csv (u_x
+// across the main slot 1 d before the branch, z-averaged), DIR/flow_split.csv (the split as the
+// time average of the fluid faces' fluxes and at the end, the inflow through the mask's solid
+// faces, and the PTC against the measured split), DIR/counter1.csv (each particle at counter 1 with
+// its fate: 1 branch, 2 main slot, 0 still in the domain; analysis/counter_tracking.hpp) and
+// DIR/counters.png.
+// The walls use the immersed solid treatment (cfd/solid_mask.hpp): the box FFT pressure solve.
 // A figure:
 //   example_09_branched_slot --figure 6.3|6.4|6.5|6.7|6.8|6.9|6.10|6.11|6.12|6.13|6.14|6.15|6.16|all|tiny
 //       [--jobs K] [--seeds S] [--t-end T --cells-per-diameter N] --out DIR
@@ -34,12 +39,14 @@
 // Not available (docs/studies.md): Re_s 4000 and 8000 (ResolvedSolver has no turbulence slot
 // yet, so the k-epsilon policy cannot be composed into the coupled run).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -84,6 +91,8 @@ struct Outcome {
   long steps = 0;
   std::size_t cells = 0;
   std::vector<analysis::CounterCrossing> crossings;  ///< counter 1 (Figure 6.7)
+  std::array<long, 3> limit_count{};  ///< steps set by: fluid Courant, max_time_step, particle Courant
+  long long pressure_iterations = 0, momentum_iterations = 0;  ///< CG iterations, summed over steps
 };
 
 geometry::BranchedSlot make_slot(const Case& k) {
@@ -152,6 +161,9 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   const double u_ref = std::max(1.5 * slot.mean_velocity(),
                                 3.0 * k.beta * slot.mean_velocity() * slot.width1() / slot.width2());
   p.flow.max_time_step = std::min(1e-3, 0.5 * slot.grid().spacing(0) / u_ref);
+  // The branch walls are static: the immersed treatment (cfd/solid_mask.hpp) keeps the box FFT
+  // pressure solve direct (one solve per step instead of a masked CG of ~20 FFT solves).
+  p.flow.solid_treatment = cfd::SolidTreatment::immersed;
   const double r = 0.5 * k.d;
   // 0.8 x the DEM's own limit 0.2 min(Rayleigh, Hertz) (the Rayleigh time is the smaller here).
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
@@ -175,6 +187,55 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
                   static_cast<double>(c3.count), c3.mass});
     jam.sample(t, q.particles(), q.dem().domain());
   };
+  Outcome o;
+  // Which limit sets each coupled step (coupling/coupling_interval.hpp: dt = min(flow's stable
+  // step, particle_cfl h / max|v_p|); the flow's stable step = min(cfl / advective rate,
+  // max_time_step)): classified from the state the next step starts from, written to
+  // time_steps.csv with the step's CG iterations.
+  io::CsvWriter steps_csv(
+      out / "time_steps.csv",
+      {"t", "dt", "limit", "courant", "particle_speed", "pressure_iterations", "momentum_iterations",
+       "ux_max", "uy_max", "uz_max", "ix_ux", "jy_ux", "ix_uy", "jy_uy", "ix_uz", "jy_uz", "particles"});
+  int next_limit = 0;
+  std::array<double, 3> umax{};
+  std::array<Vec3, 3> uloc{};
+  double next_vmax = 0.0;
+  auto step_log = [&](const Solver& q, double t) {
+    if (q.steps() > 0) {
+      const auto& rep = q.flow().last_step();
+      const double dt = q.last_plan().fluid_step;
+      ++o.limit_count[static_cast<std::size_t>(next_limit)];
+      o.pressure_iterations += rep.pressure_iterations;
+      o.momentum_iterations += rep.momentum_iterations;
+      steps_csv.row({t, dt, static_cast<double>(next_limit), rep.courant, next_vmax,
+                     static_cast<double>(rep.pressure_iterations),
+                     static_cast<double>(rep.momentum_iterations), umax[0], umax[1], umax[2], uloc[0][0],
+                     uloc[0][1], uloc[1][0], uloc[1][1], uloc[2][0], uloc[2][1],
+                     static_cast<double>(q.particles().position.size())});
+    }
+    const double cap = q.params().flow.max_time_step, fluid_dt = q.flow().stable_time_step();
+    double vmax = 0.0;
+    for (const auto& v : q.particles().velocity) vmax = std::max(vmax, v.norm());
+    const double part = vmax > 0.0 ? q.params().interval.particle_cfl * q.geometry().grid().spacing(0) / vmax
+                                   : std::numeric_limits<double>::infinity();
+    next_limit = part < fluid_dt ? 2 : (fluid_dt < cap ? 0 : 1);
+    // Where the advective rate's maxima sit (the rate is sum_c max|u_c| / h).
+    const auto& g = q.flow().grid();
+    for (int c = 0; c < 3; ++c) {
+      umax[c] = 0.0;
+      const Index ni = g.cells(0) + (c == 0), nj = g.cells(1) + (c == 1), nk = g.cells(2);
+      for (Index kk = 0; kk < nk; ++kk)
+        for (Index j = 0; j < nj; ++j)
+          for (Index i = 0; i < ni; ++i) {
+            const double v = std::abs(q.flow().velocity(c)(i, j, kk));
+            if (v > umax[c]) {
+              umax[c] = v;
+              uloc[c] = Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(kk));
+            }
+          }
+    }
+    next_vmax = vmax;
+  };
   // Every step: the face fluxes (their time integrals give the run's split) and counter 1.
   analysis::CounterOneTracker tracker(slot.opening_start() - k.d, slot.width1());
   double q_in = 0.0, q_branch = 0.0, q_wall = 0.0, worst_balance = 0.0, t_last = 0.0;
@@ -188,11 +249,10 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
     t_last = t;
     tracker.sample(t, q.particles());
   };
-  auto obs = std::tuple{record, track, solver::Progress(k.t_end)};
+  auto obs = std::tuple{record, step_log, track, solver::Progress(k.t_end)};
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
   s.run(k.t_end, obs);
-  Outcome o;
   o.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   o.steps = s.steps();
@@ -226,6 +286,19 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
       c.row({static_cast<double>(i), static_cast<double>(x.id), x.time, x.position[0], x.position[1],
              x.position[2], x.velocity[0], x.velocity[1], x.velocity[2],
              static_cast<double>(static_cast<int>(x.fate))});
+    }
+  }
+  {
+    // u_x across the main slot on the face column nearest counter 1 (1 d before the branch),
+    // averaged over z: the flow peer's profile (bench/peers/openfoam/branched_slot_vs_openfoam.py).
+    const auto& g = s.flow().grid();
+    const double h = g.spacing(0);
+    const Index i = static_cast<Index>(std::lround((slot.opening_start() - k.d) / h));
+    io::CsvWriter prof(out / "profile_before_branch.csv", {"x", "y", "u"});
+    for (Index j = 0; j < static_cast<Index>(std::lround(slot.width1() / h)); ++j) {
+      double u = 0.0;
+      for (Index kk = 0; kk < g.cells(2); ++kk) u += s.flow().velocity(0)(i, j, kk);
+      prof.row({i * h, (j + 0.5) * h, u / static_cast<double>(g.cells(2))});
     }
   }
   o.mean_velocity = slot.mean_velocity();
@@ -534,6 +607,9 @@ int run(int argc, char** argv) {
             << "PTC " << o.ptc.ptc << " +- " << o.ptc.standard_error << " (" << status_name(o.ptc.status)
             << "; " << o.ptc.note << "), n1 " << o.ptc.n1 << ", n3 " << o.ptc.n3
             << (o.jammed ? ", jammed" : ", not jammed") << "\n"
+            << "steps set by: fluid Courant " << o.limit_count[0] << ", max_time_step " << o.limit_count[1]
+            << ", particle Courant " << o.limit_count[2] << "; CG iterations: pressure "
+            << o.pressure_iterations << ", momentum " << o.momentum_iterations << "\n"
             << "CPU " << o.cpu << " s, wall " << o.wall << " s\n";
   if (!no_plot) io::run_plot_script(std::filesystem::path(PROPPANT_EXAMPLE_SOURCE_DIR) / "plot.py", out);
   return 0;
