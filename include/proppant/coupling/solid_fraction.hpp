@@ -7,13 +7,15 @@
 /// Model: the fraction of a control volume inside the sphere, 1 - alpha in the dissertation's
 /// (2.16) (alpha the fluid fraction), from the sphere-box overlap volume, not from a 0/1 test of
 /// the centre (issue 11; Hager et al. 2011 and CFDEM's IBVoidFraction approximate the same
-/// quantity by vertex segments). The overlap is exact for control volumes wholly inside or
-/// outside and, for those the surface crosses, adaptive: `subdivision_levels` octree splits
-/// (at least as many as bring the leaves under r/4), each leaf cut exactly by the tangent plane
-/// with a curvature shift (coupling/detail/overlap.hpp). Measured against exact volumes in
-/// tests/coupling/solid_fraction.test.cpp: whole sphere within 7.1e-5 relative at the default
-/// 1 level for 1 to 7 cells per radius at the tested centre (worst over 20 centres: 1.5e-4 at
-/// 2 cells per radius); 2 levels are no better at these sizes (the r/4 leaf rule dominates).
+/// quantity by vertex segments). The overlap is exact: for a control volume the surface
+/// crosses, the 8-term inclusion-exclusion of the closed-form volumes of the sphere inside the
+/// octants at its corners (coupling/detail/overlap.hpp), each corner's octant volume computed
+/// once per sphere and location and shared by the up to 8 control volumes that meet there, from
+/// per-axis-pair tables (the octant volume is a sum of functions of two coordinates each).
+/// Measured in tests/coupling/solid_fraction.test.cpp: the covered sums equal the sphere volume
+/// within 1e-13 relative, each fraction the quadrature of its control volume within 1e-13 of a
+/// cell. OverlapMethod::octree keeps the earlier adaptive octree (tangent-plane leaves; whole
+/// sphere within 7.1e-5 relative at 1 level, worst over 20 centres 1.5e-4 at 2 cells per radius).
 /// Periodic axes wrap (the sphere diameter must stay below the period); along a wall axis the
 /// normal velocity's boundary faces (indices 0 and n) are never covered: they belong to the walls.
 /// Units: m, fractions in [0, 1].
@@ -57,9 +59,16 @@ struct SphereCover {
   }
 };
 
+/// How the overlap of a sphere and a cut control volume is computed.
+enum class OverlapMethod {
+  exact,   ///< closed form (detail::sphere_octant_volume), exact up to rounding (default)
+  octree,  ///< the adaptive tangent-plane octree of earlier versions (7e-5 whole-sphere error)
+};
+
 /// Parameters of the overlap computation.
 struct SolidFractionParams {
-  int subdivision_levels = 1;  ///< octree splits of a cut control volume, [0, 8]
+  int subdivision_levels = 1;  ///< octree splits of a cut control volume, [0, 8] (octree only)
+  OverlapMethod method = OverlapMethod::exact;
 };
 
 /// Computes sphere covers on one grid.
@@ -71,6 +80,8 @@ class SolidFraction {
   SolidFraction(const cfd::MacGrid& grid, std::array<bool, 3> periodic, Params params = {})
       : grid_(grid), periodic_(periodic), params_(params) {
     require_in_range("SolidFraction", "subdivision_levels", params_.subdivision_levels, 0, 8);
+    if (params_.method != OverlapMethod::exact && params_.method != OverlapMethod::octree)
+      throw_invalid("SolidFraction", "method", static_cast<int>(params_.method), "{0 exact, 1 octree}");
     for (int a = 0; a < 3; ++a) h_[a] = grid.spacing(a);
     sx_ = grid.cells(0) + 3;
     sxy_ = sx_ * (grid.cells(1) + 3);
@@ -96,9 +107,8 @@ class SolidFraction {
                       "(0, 1)");
     }
     out.clear();
-    const bool lattice = prepare_leaves(centre, radius);
     for (int loc = 0; loc < (cell_centres ? 4 : 3); ++loc)
-      cover_location(centre, radius, loc, out.at[static_cast<std::size_t>(loc)], lattice);
+      cover_location(centre, radius, loc, out.at[static_cast<std::size_t>(loc)]);
   }
 
   /// Add the covered fractions of `cover` to the per-location fields (staggered layout),
@@ -115,77 +125,80 @@ class SolidFraction {
   }
 
  private:
-  // The shared half-cell lattice. With subdivision_levels L >= 1 the octree of a cut control
-  // volume first splits it into 8 half-cell boxes, and the half-cell boxes of all four
-  // locations are boxes of one lattice of edge h / 2 anchored at the grid origin (the face
-  // control volumes are shifted by h / 2 = one lattice step). Each half-cell box's volume (its
-  // own octree, L - 1 further levels and the r / 4 leaf rule, as before) is computed once per
-  // sphere and shared by the control volumes of the four locations that contain it, instead
-  // of once per location: the same octree, grouped differently (equal up to rounding).
-  // Evaluated lazily (NaN until needed) over the sphere's bounding box.
-  bool prepare_leaves(const Vec3& c, double r) const {
-    if (params_.subdivision_levels < 1) return false;
-    std::size_t count = 1;
-    for (int a = 0; a < 3; ++a) {
-      const double s = 0.5 * h_[a];
-      leaf_lo_[a] = static_cast<Index>(std::floor((c[a] - r - grid_.origin()[a]) / s)) - 1;
-      const Index hi = static_cast<Index>(std::floor((c[a] + r - grid_.origin()[a]) / s)) + 1;
-      leaf_n_[a] = hi - leaf_lo_[a] + 1;
-      count *= static_cast<std::size_t>(leaf_n_[a]);
+  // Octant volume (unit sphere, detail::sphere_octant_volume) at the corner (ix, iy, iz) of the
+  // location's corner lattice (indices from the range's first corner), from the lazily filled
+  // pair tables: V = G(|X|, |Y|) - H(|X|, Z) - H(|Y|, Z) - K(Z) - |X| |Y| Z with the
+  // reflections V(X, Y, Z) = 2 V(0, Y, Z) - V(-X, Y, Z) for X < 0 (and for Y).
+  double base(Index jx, Index jy, Index iz) const {
+    const auto nx1 = static_cast<std::size_t>(nc_[0] + 1);
+    double& g = g_[static_cast<std::size_t>(jx + 1) + nx1 * static_cast<std::size_t>(jy + 1)];
+    double& z1 = z1_[static_cast<std::size_t>(jx + 1) + nx1 * static_cast<std::size_t>(jy + 1)];
+    const double a = jx < 0 ? 0.0 : std::abs(d_[0][static_cast<std::size_t>(jx)]);
+    const double b = jy < 0 ? 0.0 : std::abs(d_[1][static_cast<std::size_t>(jy)]);
+    if (std::isnan(g)) detail::octant_g(a, b, g, z1);
+    const double z = d_[2][static_cast<std::size_t>(iz)];
+    if (z >= z1) return 0.0;
+    if (z <= -z1) return 2.0 * g;
+    const auto side = [z](double e) { return std::sqrt(std::max(0.0, 1.0 - e * e - z * z)); };
+    double hx = 0.0, hy = 0.0;
+    if (jx >= 0) {
+      double& h =
+          hx_[static_cast<std::size_t>(jx) + static_cast<std::size_t>(nc_[0]) * static_cast<std::size_t>(iz)];
+      if (std::isnan(h)) h = detail::octant_h(a, z, side(a));
+      hx = h;
     }
-    if (count > (std::size_t{1} << 24)) return false;
-    leaf_.assign(count, std::numeric_limits<double>::quiet_NaN());
-    // The lattice is a tensor product: per axis the box bounds and the terms of the box's
-    // nearest and farthest squared distance (detail::box_distance_range, summed in its order).
-    for (int a = 0; a < 3; ++a) {
-      auto& t = axis_[static_cast<std::size_t>(a)];
-      t.resize(static_cast<std::size_t>(leaf_n_[a]));
-      const double o = grid_.origin()[a];
-      for (Index i = 0; i < leaf_n_[a]; ++i) {
-        const Index m = leaf_lo_[a] + i;
-        AxisTerms& x = t[static_cast<std::size_t>(i)];
-        x.lo = o + static_cast<double>(m) * 0.5 * h_[a];
-        x.hi = o + static_cast<double>(m + 1) * 0.5 * h_[a];
-        const double dl = c[a] - x.lo, dh = x.hi - c[a];
-        x.near = (dl < 0.0 ? dl * dl : 0.0) + (dh < 0.0 ? dh * dh : 0.0);
-        const double f = std::max(std::abs(dl), std::abs(dh));
-        x.far = f * f;
-      }
+    if (jy >= 0) {
+      double& h =
+          hy_[static_cast<std::size_t>(jy) + static_cast<std::size_t>(nc_[1]) * static_cast<std::size_t>(iz)];
+      if (std::isnan(h)) h = detail::octant_h(b, z, side(b));
+      hy = h;
     }
-    return true;
+    return detail::octant_from_pieces(a, b, z, g, z1, hx, hy, k_[static_cast<std::size_t>(iz)]);
   }
 
-  // Volume of the half-cell box (m0, m1, m2) (absolute lattice indices) inside the sphere.
-  double leaf(const Vec3& c, double r, Index m0, Index m1, Index m2) const {
-    const Index i0 = m0 - leaf_lo_[0], i1 = m1 - leaf_lo_[1], i2 = m2 - leaf_lo_[2];
-    if (i0 < 0 || i1 < 0 || i2 < 0 || i0 >= leaf_n_[0] || i1 >= leaf_n_[1] || i2 >= leaf_n_[2]) return 0.0;
-    double& v = leaf_[static_cast<std::size_t>(i0 + leaf_n_[0] * (i1 + leaf_n_[1] * i2))];
+  double corner(Index ix, Index iy, Index iz) const {
+    double& v = corner_[static_cast<std::size_t>(ix + nc_[0] * (iy + nc_[1] * iz))];
     if (std::isnan(v)) {
-      const AxisTerms &x = axis_[0][static_cast<std::size_t>(i0)],
-                      &y = axis_[1][static_cast<std::size_t>(i1)],
-                      &z = axis_[2][static_cast<std::size_t>(i2)];
-      const double r2 = r * r;
-      if (x.near + y.near + z.near >= r2) {
-        v = 0.0;
-      } else if (x.far + y.far + z.far <= r2) {
-        v = (x.hi - x.lo) * (y.hi - y.lo) * (z.hi - z.lo);
-      } else {
-        v = detail::sphere_box_volume_cut(c, r, Vec3(x.lo, y.lo, z.lo), Vec3(x.hi, y.hi, z.hi),
-                                          params_.subdivision_levels - 1);
-      }
+      const bool nx = d_[0][static_cast<std::size_t>(ix)] < 0.0,
+                 ny = d_[1][static_cast<std::size_t>(iy)] < 0.0;
+      if (!nx && !ny)
+        v = base(ix, iy, iz);
+      else if (nx && !ny)
+        v = 2.0 * base(-1, iy, iz) - base(ix, iy, iz);
+      else if (!nx && ny)
+        v = 2.0 * base(ix, -1, iz) - base(ix, iy, iz);
+      else
+        v = 4.0 * base(-1, -1, iz) - 2.0 * base(ix, -1, iz) - 2.0 * base(-1, iy, iz) + base(ix, iy, iz);
     }
     return v;
   }
 
-  // A cut control volume whose first half-cell box is (m0, m1, m2): the sum of its 8, in the
-  // octree's order.
-  double lattice_volume(const Vec3& c, double r, Index m0, Index m1, Index m2) const {
-    double v = 0.0;
-    for (int o = 0; o < 8; ++o) v += leaf(c, r, m0 + (o & 1), m1 + ((o >> 1) & 1), m2 + ((o >> 2) & 1));
-    return v;
+  // Corner lattice of one location over the sphere's range: per axis the corner coordinates
+  // relative to the centre in radii, the pair tables and corner values lazily (NaN until needed).
+  void prepare_corners(const Vec3& c, double r, const std::array<Index, 3>& lo,
+                       const std::array<Index, 3>& hi, const Vec3& shift) const {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int a = 0; a < 3; ++a) {
+      const auto ua = static_cast<std::size_t>(a);
+      nc_[ua] = hi[ua] - lo[ua] + 2;
+      auto& d = d_[ua];
+      d.resize(static_cast<std::size_t>(nc_[ua]));
+      for (Index m = 0; m < nc_[ua]; ++m)
+        d[static_cast<std::size_t>(m)] =
+            (grid_.origin()[a] + (static_cast<double>(lo[ua] + m) + shift[a]) * h_[a] - c[a]) / r;
+    }
+    const auto nx = static_cast<std::size_t>(nc_[0]), ny = static_cast<std::size_t>(nc_[1]),
+               nz = static_cast<std::size_t>(nc_[2]);
+    g_.assign((nx + 1) * (ny + 1), nan);
+    z1_.assign((nx + 1) * (ny + 1), 0.0);
+    hx_.assign(nx * nz, nan);
+    hy_.assign(ny * nz, nan);
+    corner_.assign(nx * ny * nz, nan);
+    k_.resize(nz);
+    for (std::size_t m = 0; m < nz; ++m) k_[m] = detail::octant_k(d_[2][m]);
   }
 
-  void cover_location(const Vec3& c, double r, int loc, std::vector<CoverEntry>& out, bool lattice) const {
+  void cover_location(const Vec3& c, double r, int loc, std::vector<CoverEntry>& out) const {
     const Vec3& o = grid_.origin();
     std::array<Index, 3> lo{}, hi{};
     Vec3 shift = Vec3::Zero();  // control-volume centre offset from the cell centre, in cells
@@ -205,6 +218,9 @@ class SolidFraction {
         w[static_cast<std::size_t>(i - lo[ua])] = wrap(a, loc, i, ii) ? ii : -1;
       }
     }
+    const bool exact = params_.method == OverlapMethod::exact;
+    if (exact) prepare_corners(c, r, lo, hi, shift);
+    const double r3 = r * r * r, cell = h_[0] * h_[1] * h_[2];
     for (Index k = lo[2]; k <= hi[2]; ++k) {
       const Index kk = wrapped_[2][static_cast<std::size_t>(k - lo[2])];
       if (kk < 0) continue;
@@ -220,23 +236,25 @@ class SolidFraction {
             a[d] = o[d] + (idx[d] + shift[d]) * h_[d];
             b[d] = a[d] + h_[d];
           }
+          double near2 = 0.0, far2 = 0.0;
+          detail::box_distance_range(c, a, b, near2, far2);
+          if (near2 >= r * r) continue;
           double v = 0.0;
-          if (lattice) {
-            double near2 = 0.0, far2 = 0.0;
-            detail::box_distance_range(c, a, b, near2, far2);
-            if (near2 >= r * r) continue;
-            if (far2 <= r * r) {
-              v = (b[0] - a[0]) * (b[1] - a[1]) * (b[2] - a[2]);
-            } else {
-              // First half-cell box of the control volume (the face locations are shifted by one).
-              v = lattice_volume(c, r, 2 * i - (loc == 0 ? 1 : 0), 2 * j - (loc == 1 ? 1 : 0),
-                                 2 * k - (loc == 2 ? 1 : 0));
-            }
+          if (far2 <= r * r) {
+            v = (b[0] - a[0]) * (b[1] - a[1]) * (b[2] - a[2]);
+          } else if (exact) {
+            // Inclusion-exclusion over the control volume's corners (lattice indices).
+            const Index x0 = i - lo[0], y0 = j - lo[1], z0 = k - lo[2];
+            const double s = corner(x0, y0, z0) - corner(x0 + 1, y0, z0) - corner(x0, y0 + 1, z0) +
+                             corner(x0 + 1, y0 + 1, z0) - corner(x0, y0, z0 + 1) +
+                             corner(x0 + 1, y0, z0 + 1) + corner(x0, y0 + 1, z0 + 1) -
+                             corner(x0 + 1, y0 + 1, z0 + 1);
+            v = s * r3;
           } else {
-            v = detail::sphere_box_volume(c, r, a, b, params_.subdivision_levels);
+            v = detail::sphere_box_volume_cut(c, r, a, b, params_.subdivision_levels);
           }
           if (v <= 0.0) continue;
-          const double frac = std::min(1.0, v / (h_[0] * h_[1] * h_[2]));
+          const double frac = std::min(1.0, v / cell);
           out.push_back({linear(ii, jj, kk), frac, 0.5 * (a + b) - c});
         }
       }
@@ -260,14 +278,11 @@ class SolidFraction {
   Params params_;
   std::array<double, 3> h_{};
   Index sx_ = 0, sxy_ = 0;
-  // Scratch of the leaf lattice (cover() is const but not thread-safe: one SolidFraction per thread).
-  mutable std::vector<double> leaf_;
-  mutable std::array<Index, 3> leaf_lo_{}, leaf_n_{};
+  // Scratch of the corner lattice (cover() is const but not thread-safe: one SolidFraction per thread).
+  mutable std::array<Index, 3> nc_{};
+  mutable std::array<std::vector<double>, 3> d_;  // corner coordinates - centre, per axis [radii]
+  mutable std::vector<double> g_, z1_, hx_, hy_, k_, corner_;
   mutable std::array<std::vector<Index>, 3> wrapped_;
-  struct AxisTerms {
-    double lo = 0.0, hi = 0.0, near = 0.0, far = 0.0;
-  };
-  mutable std::array<std::vector<AxisTerms>, 3> axis_;  // per axis of the leaf lattice
 };
 
 }  // namespace proppant::coupling

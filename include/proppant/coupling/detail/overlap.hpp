@@ -2,7 +2,24 @@
 /// \file
 /// Sphere-box overlap volumes behind coupling/solid_fraction.hpp (include that header instead).
 ///
-/// Two exact pieces and one approximation:
+/// The exact closed form (what SolidFraction uses by default):
+///   - the volume of the unit sphere inside the octant {x > X, y > Y, z > Z},
+///     sphere_octant_volume, from the area of the disc of radius rho = sqrt(1 - z^2) in the
+///     quadrant {x > X, y > Y} (X, Y >= 0, X^2 + Y^2 <= rho^2),
+///       A(z) = rho^2 / 2 (pi / 2 - asin(X / rho) - asin(Y / rho)) - (X s_X + Y s_Y) / 2 + X Y,
+///       s_X = sqrt(rho^2 - X^2),
+///     integrated in closed form over z in [Z, z1], z1 = sqrt(1 - X^2 - Y^2) (derivation in
+///     docs/coupling.md, "Exact covers"): V = G(X, Y) - H(X, Z) - H(Y, Z) - K(Z) - X Y Z with
+///       K(z) = pi / 4 (z - z^3 / 3),  H(a, z) = -I(a, z) / 2 - a J(a, z) / 2,
+///       I(a, z) = (z - z^3 / 3) atan2(a, s) - a / 3 ((c^2 b - z s) / 2 - 2 b) - 2 / 3 atan2(a z, s),
+///       J(a, z) = (z s + c^2 b) / 2,  c^2 = 1 - a^2, s = sqrt(c^2 - z^2), b = atan2(z, s),
+///       G(X, Y) = K(z1) + H(X, z1) + H(Y, z1) + X Y z1 (there s = Y resp. X);
+///     Z below -z1 gives the whole column 2 G(X, Y) (the antiderivative is odd in z), negative X
+///     or Y by reflection: V(X, Y, Z) = 2 V(0, Y, Z) - V(-X, Y, Z);
+///   - a box [lo, hi] by 8-term inclusion-exclusion of the octant volumes at its corners,
+///     sphere_box_volume_exact.
+/// The earlier approximation, kept as SolidFraction's OverlapMethod::octree (a reference for
+/// the exact form's tests and for reproducing results of earlier versions):
 ///   - the volume of an axis-aligned box on the inner side of a plane, in closed form
 ///     (inclusion-exclusion over the box corners: for n with all components > 0,
 ///     V = sum_corners (-1)^|v| max(0, d - n.x_v)^3 / (6 n1 n2 n3); a component whose share of
@@ -14,7 +31,7 @@
 ///     the sphere below that plane over the leaf, s^2 / 12 r (s the leaf edge). Without the shift the volume
 ///     is biased high at second order in s / r (measured: 1e-3 at r/h = 2, 3 levels); with it the
 ///     whole-sphere error falls to 1e-5 at 2 levels (tests/coupling/solid_fraction.test.cpp).
-/// Units: m, m^3.
+/// Units: m, m^3 (the octant pieces: units of the radius).
 
 #include <algorithm>
 #include <array>
@@ -23,6 +40,67 @@
 #include "proppant/core/types.hpp"
 
 namespace proppant::coupling::detail {
+
+/// K(z) = pi / 4 (z - z^3 / 3) of the octant volume (unit sphere).
+inline double octant_k(double z) { return 0.25 * pi * (z - z * z * z / 3.0); }
+
+/// H(a, z) of the octant volume (unit sphere), a >= 0, s = sqrt(1 - a^2 - z^2) >= 0 given.
+inline double octant_h(double a, double z, double s) {
+  if (a == 0.0) return 0.0;
+  const double c2 = 1.0 - a * a;
+  const double b = std::atan2(z, s);
+  const double i = (z - z * z * z / 3.0) * std::atan2(a, s) - a / 3.0 * (0.5 * (c2 * b - z * s) - 2.0 * b) -
+                   2.0 / 3.0 * std::atan2(a * z, s);
+  const double j = 0.5 * (z * s + c2 * b);
+  return -0.5 * i - 0.5 * a * j;
+}
+
+/// G(X, Y) of the octant volume (unit sphere) and z1 = sqrt(1 - X^2 - Y^2), X, Y >= 0; both 0
+/// where X^2 + Y^2 >= 1 (no sphere above the quadrant).
+inline void octant_g(double x, double y, double& g, double& z1) {
+  const double q = 1.0 - x * x - y * y;
+  if (!(q > 0.0)) {
+    g = 0.0;
+    z1 = 0.0;
+    return;
+  }
+  z1 = std::sqrt(q);
+  g = octant_k(z1) + octant_h(x, z1, y) + octant_h(y, z1, x) + x * y * z1;
+}
+
+/// Volume of the unit sphere inside {x > X, y > Y, z > Z} for X, Y >= 0 from its pieces.
+inline double octant_from_pieces(double x, double y, double z, double g, double z1, double hx, double hy,
+                                 double k) {
+  if (z >= z1) return 0.0;
+  if (z <= -z1) return 2.0 * g;
+  return g - hx - hy - k - x * y * z;
+}
+
+/// Volume of the unit sphere centred at the origin inside {x > X, y > Y, z > Z}, any signs
+/// [units of r^3].
+inline double sphere_octant_volume(double x, double y, double z) {
+  if (x < 0.0) return 2.0 * sphere_octant_volume(0.0, y, z) - sphere_octant_volume(-x, y, z);
+  if (y < 0.0) return 2.0 * sphere_octant_volume(x, 0.0, z) - sphere_octant_volume(x, -y, z);
+  double g = 0.0, z1 = 0.0;
+  octant_g(x, y, g, z1);
+  if (z >= z1) return 0.0;
+  if (z <= -z1) return 2.0 * g;
+  const auto side = [z](double a) { return std::sqrt(std::max(0.0, 1.0 - a * a - z * z)); };
+  return octant_from_pieces(x, y, z, g, z1, octant_h(x, z, side(x)), octant_h(y, z, side(y)), octant_k(z));
+}
+
+/// Exact volume of the box [lo, hi] inside the sphere (c, r), by inclusion-exclusion of the
+/// octant volumes at its 8 corners [m^3].
+inline double sphere_box_volume_exact(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) {
+  double v = 0.0;
+  for (int o = 0; o < 8; ++o) {
+    const double x = ((o & 1) ? hi[0] : lo[0]) - c[0], y = ((o & 2) ? hi[1] : lo[1]) - c[1],
+                 z = ((o & 4) ? hi[2] : lo[2]) - c[2];
+    const double f = sphere_octant_volume(x / r, y / r, z / r);
+    v += (__builtin_popcount(static_cast<unsigned>(o)) % 2) ? -f : f;
+  }
+  return std::max(0.0, v) * r * r * r;
+}
 
 /// Volume of {x in [lo, hi] : n . x <= d} (n need not be unit; any sign) [m^3].
 inline double box_below_plane(const Vec3& lo, const Vec3& hi, Vec3 n, double d) {
