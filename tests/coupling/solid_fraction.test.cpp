@@ -318,3 +318,16 @@ TEST_CASE("Overlapping spheres accumulate into fraction fields clipped at one",
   CHECK(maxv == 1.0);
   CHECK(sum < a.covered_cells(3) + b.covered_cells(3));  // clipped where they overlap
 }
+
+TEST_CASE("A sphere far larger than a cell takes the exact box formula per control volume",
+          "[coupling][solid-fraction]") {
+  // r = 90 h: its corner lattice (182^3 corners) exceeds the shared scratch, so each cut control
+  // volume is evaluated on its own; the covered volume is the sphere's all the same.
+  const cfd::MacGrid grid({200, 200, 200}, Vec3(2.0, 2.0, 2.0));
+  const SolidFraction sf(grid, {true, true, true});
+  const double r = 0.9, h3 = 1e-6;
+  SphereCover cov;
+  sf.cover(Vec3(1.0012, 0.9987, 1.0003), r, cov, false);
+  for (int loc = 0; loc < 3; ++loc)
+    CHECK_THAT(cov.covered_cells(loc) * h3, WithinRel(4.0 / 3.0 * pi * r * r * r, 1e-12));
+}

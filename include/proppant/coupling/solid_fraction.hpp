@@ -135,8 +135,9 @@ class SolidFraction {
     double& z1 = z1_[static_cast<std::size_t>(jx + 1) + nx1 * static_cast<std::size_t>(jy + 1)];
     const double a = jx < 0 ? 0.0 : std::abs(d_[0][static_cast<std::size_t>(jx)]);
     const double b = jy < 0 ? 0.0 : std::abs(d_[1][static_cast<std::size_t>(jy)]);
-    if (std::isnan(g)) detail::octant_g(a, b, g, z1);
     const double z = d_[2][static_cast<std::size_t>(iz)];
+    if (z >= 0.0 && a * a + b * b + z * z >= 1.0) return 0.0;  // the corner lies outside, above
+    if (std::isnan(g)) detail::octant_g(a, b, g, z1);
     if (z >= z1) return 0.0;
     if (z <= -z1) return 2.0 * g;
     const auto side = [z](double e) { return std::sqrt(std::max(0.0, 1.0 - e * e - z * z)); };
@@ -219,30 +220,49 @@ class SolidFraction {
       }
     }
     const bool exact = params_.method == OverlapMethod::exact;
-    if (exact) prepare_corners(c, r, lo, hi, shift);
-    const double r3 = r * r * r, cell = h_[0] * h_[1] * h_[2];
+    // The corner lattice of a sphere far larger than a cell would not fit the scratch: such a
+    // sphere's cut control volumes take the exact box formula one by one (no shared corners).
+    std::size_t corners = 1;
+    for (int a = 0; a < 3; ++a)
+      corners *=
+          static_cast<std::size_t>(hi[static_cast<std::size_t>(a)] - lo[static_cast<std::size_t>(a)] + 2);
+    const bool shared = exact && corners <= (std::size_t{1} << 22);
+    if (shared) prepare_corners(c, r, lo, hi, shift);
+    // The control volumes form a tensor product: per axis their bounds and the terms of their
+    // nearest and farthest squared distance from the centre (detail::box_distance_range's).
+    for (int d = 0; d < 3; ++d) {
+      const auto ud = static_cast<std::size_t>(d);
+      auto& t = axis_[ud];
+      t.resize(wrapped_[ud].size());
+      for (Index i = lo[ud]; i <= hi[ud]; ++i) {
+        AxisTerms& x = t[static_cast<std::size_t>(i - lo[ud])];
+        x.lo = o[d] + (static_cast<double>(i) + shift[d]) * h_[d];
+        x.hi = x.lo + h_[d];
+        const double dl = c[d] - x.lo, dh = x.hi - c[d];
+        x.near = (dl < 0.0 ? dl * dl : 0.0) + (dh < 0.0 ? dh * dh : 0.0);
+        const double f = std::max(std::abs(dl), std::abs(dh));
+        x.far = f * f;
+      }
+    }
+    const double r2 = r * r, r3 = r2 * r, cell = h_[0] * h_[1] * h_[2];
     for (Index k = lo[2]; k <= hi[2]; ++k) {
       const Index kk = wrapped_[2][static_cast<std::size_t>(k - lo[2])];
       if (kk < 0) continue;
+      const AxisTerms& z = axis_[2][static_cast<std::size_t>(k - lo[2])];
       for (Index j = lo[1]; j <= hi[1]; ++j) {
         const Index jj = wrapped_[1][static_cast<std::size_t>(j - lo[1])];
         if (jj < 0) continue;
+        const AxisTerms& y = axis_[1][static_cast<std::size_t>(j - lo[1])];
+        if (y.near + z.near >= r2) continue;
         for (Index i = lo[0]; i <= hi[0]; ++i) {
           const Index ii = wrapped_[0][static_cast<std::size_t>(i - lo[0])];
           if (ii < 0) continue;
-          Vec3 a, b;
-          const Vec3 idx(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
-          for (int d = 0; d < 3; ++d) {
-            a[d] = o[d] + (idx[d] + shift[d]) * h_[d];
-            b[d] = a[d] + h_[d];
-          }
-          double near2 = 0.0, far2 = 0.0;
-          detail::box_distance_range(c, a, b, near2, far2);
-          if (near2 >= r * r) continue;
+          const AxisTerms& x = axis_[0][static_cast<std::size_t>(i - lo[0])];
+          if (x.near + y.near + z.near >= r2) continue;
           double v = 0.0;
-          if (far2 <= r * r) {
-            v = (b[0] - a[0]) * (b[1] - a[1]) * (b[2] - a[2]);
-          } else if (exact) {
+          if (x.far + y.far + z.far <= r2) {
+            v = (x.hi - x.lo) * (y.hi - y.lo) * (z.hi - z.lo);
+          } else if (shared) {
             // Inclusion-exclusion over the control volume's corners (lattice indices).
             const Index x0 = i - lo[0], y0 = j - lo[1], z0 = k - lo[2];
             const double s = corner(x0, y0, z0) - corner(x0 + 1, y0, z0) - corner(x0, y0 + 1, z0) +
@@ -250,12 +270,16 @@ class SolidFraction {
                              corner(x0 + 1, y0, z0 + 1) + corner(x0, y0 + 1, z0 + 1) -
                              corner(x0 + 1, y0 + 1, z0 + 1);
             v = s * r3;
+          } else if (exact) {
+            v = detail::sphere_box_volume_exact(c, r, Vec3(x.lo, y.lo, z.lo), Vec3(x.hi, y.hi, z.hi));
           } else {
-            v = detail::sphere_box_volume_cut(c, r, a, b, params_.subdivision_levels);
+            v = detail::sphere_box_volume_cut(c, r, Vec3(x.lo, y.lo, z.lo), Vec3(x.hi, y.hi, z.hi),
+                                              params_.subdivision_levels);
           }
           if (v <= 0.0) continue;
           const double frac = std::min(1.0, v / cell);
-          out.push_back({linear(ii, jj, kk), frac, 0.5 * (a + b) - c});
+          out.push_back({linear(ii, jj, kk), frac,
+                         Vec3(0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi), 0.5 * (z.lo + z.hi)) - c});
         }
       }
     }
@@ -283,6 +307,10 @@ class SolidFraction {
   mutable std::array<std::vector<double>, 3> d_;  // corner coordinates - centre, per axis [radii]
   mutable std::vector<double> g_, z1_, hx_, hy_, k_, corner_;
   mutable std::array<std::vector<Index>, 3> wrapped_;
+  struct AxisTerms {
+    double lo = 0.0, hi = 0.0, near = 0.0, far = 0.0;
+  };
+  mutable std::array<std::vector<AxisTerms>, 3> axis_;  // per axis of the location's range
 };
 
 }  // namespace proppant::coupling

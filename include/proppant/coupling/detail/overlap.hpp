@@ -44,16 +44,18 @@ namespace proppant::coupling::detail {
 /// K(z) = pi / 4 (z - z^3 / 3) of the octant volume (unit sphere).
 inline double octant_k(double z) { return 0.25 * pi * (z - z * z * z / 3.0); }
 
-/// H(a, z) of the octant volume (unit sphere), a >= 0, s = sqrt(1 - a^2 - z^2) >= 0 given.
-inline double octant_h(double a, double z, double s) {
+/// H(a, z) of the octant volume (unit sphere), a >= 0, s = sqrt(1 - a^2 - z^2) >= 0 given;
+/// t = atan2(a, s) when the caller has it.
+inline double octant_h(double a, double z, double s, double t) {
   if (a == 0.0) return 0.0;
   const double c2 = 1.0 - a * a;
   const double b = std::atan2(z, s);
-  const double i = (z - z * z * z / 3.0) * std::atan2(a, s) - a / 3.0 * (0.5 * (c2 * b - z * s) - 2.0 * b) -
+  const double i = (z - z * z * z / 3.0) * t - a / 3.0 * (0.5 * (c2 * b - z * s) - 2.0 * b) -
                    2.0 / 3.0 * std::atan2(a * z, s);
   const double j = 0.5 * (z * s + c2 * b);
   return -0.5 * i - 0.5 * a * j;
 }
+inline double octant_h(double a, double z, double s) { return octant_h(a, z, s, std::atan2(a, s)); }
 
 /// G(X, Y) of the octant volume (unit sphere) and z1 = sqrt(1 - X^2 - Y^2), X, Y >= 0; both 0
 /// where X^2 + Y^2 >= 1 (no sphere above the quadrant).
@@ -65,7 +67,9 @@ inline void octant_g(double x, double y, double& g, double& z1) {
     return;
   }
   z1 = std::sqrt(q);
-  g = octant_k(z1) + octant_h(x, z1, y) + octant_h(y, z1, x) + x * y * z1;
+  // atan2(y, x) = pi / 2 - atan2(x, y) for x, y >= 0.
+  const double t = std::atan2(x, y);
+  g = octant_k(z1) + octant_h(x, z1, y, t) + octant_h(y, z1, x, 0.5 * pi - t) + x * y * z1;
 }
 
 /// Volume of the unit sphere inside {x > X, y > Y, z > Z} for X, Y >= 0 from its pieces.
