@@ -296,6 +296,8 @@ TEST_CASE("A sphere crossing periodic faces wraps, one touching a wall leaves th
                     "SolidFraction: radius = -1 is outside (0, inf)");
   CHECK_THROWS_WITH(SolidFraction(grid, {true, true, true}, {9}),
                     "SolidFraction: subdivision_levels = 9 is outside [0, 8]");
+  CHECK_THROWS_WITH(SolidFraction(grid, {true, true, true}, {1, static_cast<OverlapMethod>(7)}),
+                    "SolidFraction: method = 7 is outside {0 exact, 1 octree}");
 }
 
 TEST_CASE("Overlapping spheres accumulate into fraction fields clipped at one",
