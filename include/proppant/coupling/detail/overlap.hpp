@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "proppant/core/types.hpp"
@@ -101,7 +102,7 @@ inline double sphere_box_volume_exact(const Vec3& c, double r, const Vec3& lo, c
     const double x = ((o & 1) ? hi[0] : lo[0]) - c[0], y = ((o & 2) ? hi[1] : lo[1]) - c[1],
                  z = ((o & 4) ? hi[2] : lo[2]) - c[2];
     const double f = sphere_octant_volume(x / r, y / r, z / r);
-    v += (__builtin_popcount(static_cast<unsigned>(o)) % 2) ? -f : f;
+    v += (std::popcount(static_cast<unsigned>(o)) % 2) ? -f : f;
   }
   return std::max(0.0, v) * r * r * r;
 }
