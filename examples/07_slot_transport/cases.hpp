@@ -44,6 +44,10 @@ struct CaseSpec {
   bool lubrication = true;      // the solver's sub-grid lubrication (false: as the dissertation)
   double t_end = 0.1;           // simulated time [s]
   int cells_per_d = 6;
+  // Target Courant number of the fluid step (max sum_a |u_a| dt / h_a) and the particles' limit
+  // (max |v_p| dt / h) of the coupling interval. 0.7 rather than the engines' 0.5: 28 % fewer
+  // steps, <u_p>/<u_f> moved by 5e-4 (d/W 0.1, c 0.15, 8 cells/d, 0.01 s; docs/performance.md).
+  double cfl = 0.7;
   double average_from = 0.5;      // time averages over [average_from t_end, t_end]
   std::vector<double> snapshots;  // multi: times of the Figure 3.8 / 3.9 snapshots [s]
 };
@@ -105,7 +109,9 @@ template <class S, class R, class G>
 S make_solver(const G& g, const CaseSpec& s, double fluid_density) {
   typename S::Params p;
   p.flow.density = fluid_density;
-  p.flow.max_time_step = 1e-3;  // the Courant number (0.5) limits the step below this
+  p.flow.max_time_step = 1e-3;      // the Courant number (s.cfl) limits the step below this
+  p.flow.cfl = s.cfl;               // fluid: max sum_a |u_a| dt / h_a
+  p.interval.particle_cfl = s.cfl;  // particles: max |v_p| dt / h
   const dem::Material m = material(s);
   const double r = 0.5 * s.diameter;
   // 0.8 x the DEM's own limit 0.2 min(Rayleigh, Hertz) (the Rayleigh time is the smaller here).

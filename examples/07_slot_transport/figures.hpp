@@ -24,6 +24,7 @@ struct Scale {
   bool quick = false;
   double t_end = 0.0;   // 0: the figure's own
   int cells_per_d = 0;  // 0: 6 (full) or 3 (quick)
+  double cfl = 0.0;     // 0: CaseSpec's default
   int workers = 1;
   int stride = 1;  // every stride-th value of each parameter list (a coarser figure)
   std::vector<std::string> argv;
@@ -168,7 +169,19 @@ inline CaseSpec base(const Scale& sc, Kind k, double t_full) {
   s.kind = k;
   s.cells_per_d = sc.cells();
   s.t_end = sc.time(t_full);
+  if (sc.cfl > 0.0) s.cfl = sc.cfl;
   return s;
+}
+
+/// Run the mu and d variants over the same number of viscous times as the base case (d 0.4 mm,
+/// mu 1e-3 Pa s): at equal Re_s and d/W the time scale W^2 rho / mu (and the particle response
+/// time rho_p d^2 / (18 mu)) grows as d^2 / mu, while the step count for a given dimensionless
+/// time stays the same (U t / h is unchanged). Without it the mu 2e-4 case would stop at 1/5 and
+/// the d 1 mm case at 1/6.25 of the base case's dimensionless time, before the particle responds.
+inline void scale_viscous_time(CaseSpec& s) {
+  if (s.flow_index != 1.0) return;
+  const double f = (1.0e-3 / s.consistency) * (s.diameter / 4.0e-4) * (s.diameter / 4.0e-4);
+  s.t_end *= f;
 }
 
 inline RowsOf summary_rows() {
@@ -229,6 +242,8 @@ inline Figure figure_3_4(const Scale& sc, bool power_law) {
     v[3].consistency = 2.0e-4;
     v[4].diameter = 1.0e-3;
     v[5].leak = 1.0e-5;  // 3.6.2: four orders of magnitude below <u_f> 0.125 m/s
+    scale_viscous_time(v[3]);
+    scale_viscous_time(v[4]);
     if (sc.quick) v.resize(2);
     for (const auto& c : v) f.cases.push_back(c);
   }
@@ -290,7 +305,8 @@ inline Figure figure_h(const Scale& sc, bool three_seeds) {
 }
 
 /// Figures 3.13-3.15: c 0.15 vs d/W with one parameter changed: Re_s 2000, mu 2e-4, d 1 mm, fluid
-/// loss (3.13); power law n 0.2, K 0.1 (3.14); E 50 MPa, nu 0.25, rho_p 3600 (3.15).
+/// loss (3.13, with the base case); power law n 0.2, K 0.1 (3.14); E 50 MPa, nu 0.25, rho_p 3600
+/// (3.15).
 inline Figure figure_3_13(const Scale& sc, const std::string& which) {
   Figure f{which, summary_columns(), {}, summary_rows()};
   for (const double dw : sc.pick({0.1, 0.3, 0.5, 0.7})) {
@@ -298,11 +314,15 @@ inline Figure figure_3_13(const Scale& sc, const std::string& which) {
     s.d_over_w = dw;
     std::vector<CaseSpec> v;
     if (which == "3_13") {
-      v.assign(4, s);
-      v[0].re = 2000.0;
-      v[1].consistency = 2.0e-4;
-      v[2].diameter = 1.0e-3;
-      v[3].leak = 1.0e-5;
+      // v[0]: the base case (Figure 3.10's seed 1 at the same scale), so that 3.13-3.15 compare
+      // with a base run at their own resolution and t_end (figures.py takes it from here).
+      v.assign(5, s);
+      v[1].re = 2000.0;
+      v[2].consistency = 2.0e-4;
+      v[3].diameter = 1.0e-3;
+      v[4].leak = 1.0e-5;
+      scale_viscous_time(v[2]);
+      scale_viscous_time(v[3]);
     } else if (which == "3_14") {
       v.assign(1, s);
       v[0].consistency = 0.1;

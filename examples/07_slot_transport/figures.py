@@ -86,11 +86,14 @@ for name, title, ykey in [("3_4", "Fig. 3.4: single particle, centre plane", "up
     fig, ax = plt.subplots(figsize=(5, 3.5))
     for lab, g in by(r, series_label).items():
         ax.plot([q["d_over_w"] for q in g], [q[ykey] for q in g], "o-", label=lab)
-    if name in ("3_13", "3_14", "3_15"):
-        base = rows("figure_3_10.csv")
-        if base:
-            g = [q for q in base if q["seed"] == 1 and q["d_over_w"] in {x["d_over_w"] for x in r}]
-            ax.plot([q["d_over_w"] for q in g], [q["up_over_uf_modified"] for q in g], "ks-", label="base (Fig. 3.10 seed 1)")
+    if name in ("3_14", "3_15"):
+        # the base case: figure 3.13's (same scale), else Figure 3.10's seed 1
+        b13 = [q for q in (rows("figure_3_13.csv") or []) if series_label(q) == "Re$_s$ 1000"]
+        base, lab = (b13, "base (Fig. 3.13 run)") if b13 else (rows("figure_3_10.csv") or [], "base (Fig. 3.10 seed 1)")
+        g = [q for q in base if q["seed"] == 1 and q["d_over_w"] in {x["d_over_w"] for x in r}]
+        if g:
+            g = sorted(g, key=lambda q: q["d_over_w"])
+            ax.plot([q["d_over_w"] for q in g], [q["up_over_uf_modified"] for q in g], "ks-", label=lab)
     if name == "3_4" or name == "3_5":
         ax.plot([q["d_over_w"] for q in r], [q["faxen_up_over_umax"] * (1.5 if ykey != "up_over_umax" else 1) for q in r],
                 "k--", label="Faxen free sphere" + (" x 3/2" if ykey != "up_over_umax" else ""))

@@ -25,7 +25,7 @@
 // value of each parameter list (a coarser figure); --t-end / --cells-per-diameter override.
 //
 // Usage: example_07_slot_transport [--case multi|single|flagship] [--d-over-w X] [--c Y] [--seed S]
-//        [--t-end T] [--re-s R] [--cells-per-diameter N] [--figure 3.N | --all] [--with-settling]
+//        [--t-end T] [--re-s R] [--cells-per-diameter N] [--cfl C] [--figure 3.N | --all] [--with-settling]
 //        [--workers K] [--quick] [--stride K] [--no-lubrication] [--no-plot] --out DIR
 // run_summary.csv of a run also gives the largest particle speed over the run / U (the particle
 // Courant limit of the coupling interval follows it).
@@ -116,7 +116,7 @@ int run(int argc, char** argv) {
   s.cells_per_d = 8;
   bool all = false, settling = false, quick = false, no_plot = false, no_lub = false;
   int cells = 0, workers = 1, stride = 1;
-  double t_end = 0.0;
+  double t_end = 0.0, cfl = 0.0;
   examples::Args args("example_07_slot_transport",
                       "resolved CFD-DEM particle transport in a periodic slot (chapter 3)");
   args.choice("--case", which, {"multi", "single", "flagship"},
@@ -126,6 +126,7 @@ int run(int argc, char** argv) {
       .integer("--seed", s.seed, "seed of the random seeding", 0, 1000000)
       .real("--t-end", t_end, "simulated time [s] (0: 0.1 s, figures: their own)", 0.0, 10.0)
       .real("--re-s", s.re, "slot Reynolds number (3.5)", 0.0, 1e5)
+      .real("--cfl", cfl, "Courant number of the fluid step and of the particles (0: 0.7)", 0.0, 0.9)
       .integer("--cells-per-diameter", cells, "cells per diameter (0: 8 for one run, 6 for figures)", 2, 64)
       .choice("--figure", figure,
               {"3.2", "3.3", "3.4", "3.5", "3.6", "3.8", "3.9", "3.10", "3.11", "3.13", "3.14", "3.15"},
@@ -143,6 +144,7 @@ int run(int argc, char** argv) {
   if (!io::in_sweep_worker()) std::filesystem::create_directories(out);
   if (figure.empty() && !all && !settling) {
     if (cells > 0) s.cells_per_d = cells;
+    if (cfl > 0.0) s.cfl = cfl;
     s.lubrication = !no_lub;
     s.t_end = t_end > 0.0 ? t_end : 0.1;
     const int rc = run_one(which, s, out);
@@ -153,6 +155,7 @@ int run(int argc, char** argv) {
   sc.quick = quick;
   sc.t_end = t_end;
   sc.cells_per_d = cells;
+  sc.cfl = cfl;
   sc.workers = workers;
   sc.stride = stride;
   sc.argv.assign(argv, argv + argc);
