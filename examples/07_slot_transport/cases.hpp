@@ -109,9 +109,12 @@ template <class S, class R, class G>
 S make_solver(const G& g, const CaseSpec& s, double fluid_density) {
   typename S::Params p;
   p.flow.density = fluid_density;
-  p.flow.max_time_step = 1e-3;      // the Courant number (s.cfl) limits the step below this
-  p.flow.cfl = s.cfl;               // fluid: max sum_a |u_a| dt / h_a
-  p.interval.particle_cfl = s.cfl;  // particles: max |v_p| dt / h
+  p.flow.max_time_step = 1e-3;  // the Courant number (s.cfl) limits the step below this
+  // Power law: at most 0.5 (at 0.7 the d/W 0.1, c 0.15, n 0.2 case of Figure 3.14 passed the
+  // monitor's Courant limit 1.0 at step 32: the shear-thinning viscosity lets the velocity jump).
+  const double cfl = s.flow_index != 1.0 ? std::min(s.cfl, 0.5) : s.cfl;
+  p.flow.cfl = cfl;               // fluid: max sum_a |u_a| dt / h_a
+  p.interval.particle_cfl = cfl;  // particles: max |v_p| dt / h
   const dem::Material m = material(s);
   const double r = 0.5 * s.diameter;
   // 0.8 x the DEM's own limit 0.2 min(Rayleigh, Hertz) (the Rayleigh time is the smaller here).
