@@ -314,3 +314,34 @@ TEST_CASE("A power-law slot with a cylinder gives the same steady flow under bot
   CHECK(d <= 1e-8);
   CHECK_THAT(g_imm, Catch::Matchers::WithinRel(g_exact, 1e-8));
 }
+
+TEST_CASE("A forcing written onto a static mask's faces does not leak through the wall (exact treatment)",
+          "[cfd][solid][forcing]") {
+  // A resolved-coupling forcing spreads onto every face near a particle, solid ones included
+  // (a particle touching a masked wall). The exact projection leaves solid faces out, so before
+  // step() restored them the forced value stayed and fluid entered through the wall: in example 09's
+  // branched slot the measured split drifted from beta 0.200 to 0.250 (docs/studies.md, chapter 6).
+  const Index n = 12;
+  const MacGrid grid({n, n, n}, Vec3(1.0, 1.0, 1.0));
+  FlowParams p;
+  p.density = 1.0;
+  p.solid_treatment = SolidTreatment::exact;
+  Flow flow(grid, BoxBoundary{}, rheology::Newtonian({1.0}), p, sphere_mask(grid, Vec3(0.5, 0.5, 0.5)));
+  flow.step(0.01, [](Flow& f, double) {
+    auto& u = f.velocity(0);
+    for (Index q = 0; q < u.storage_size(); ++q) u[q] = 1.0;
+  });
+  const SolidMask& m = flow.solid_mask();
+  double solid_face_max = 0.0;
+  int solid_faces = 0;
+  for (Index k = 0; k < n; ++k)
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i)
+        if (m.solid(i, j, k) || m.solid((i + n - 1) % n, j, k)) {
+          solid_face_max = std::max(solid_face_max, std::abs(flow.velocity(0)(i, j, k)));
+          ++solid_faces;
+        }
+  REQUIRE(solid_faces > 0);
+  CHECK(solid_face_max == 0.0);
+  CHECK(divergence_everywhere(flow) <= 1e-12);
+}

@@ -215,6 +215,10 @@ class IncompressibleFlow {
   void step(double dt, Forcing&& forcing) {
     predict(dt);
     forcing(*this, dt);
+    // A forcing spread over a static mask's faces (a particle next to a masked wall) would
+    // otherwise stay there: the exact projection leaves those faces out, so the wall leaked.
+    if constexpr (!std::is_same_v<std::decay_t<Forcing>, NoForcing>)
+      if (layout_.masked()) solid_.restore(u_);
     complete_step(dt);
   }
 
