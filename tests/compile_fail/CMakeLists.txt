@@ -7,6 +7,7 @@ set(_cases
   "not_a_contact_law|ResolvedSolver: argument 2 must be a ContactLaw"
   "not_a_coupling|ResolvedSolver: argument 3 must be a CouplingScheme"
   "not_a_geometry|ResolvedSolver: argument 4 must be a Geometry"
+  "not_a_turbulence_model|ResolvedSolver: argument 5 must be a TurbulenceModel"
   "constant_viscosity_coupling|ResolvedSolver: this coupling's force integral assumes a constant viscosity"
   "bad_observer|ResolvedSolver::run: an observer must be callable as obs")
 foreach(_entry IN LISTS _cases)

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// `ResolvedSolver<Rheology, ContactLaw, Coupling, Geometry>`: the resolved CFD-DEM of the
-/// dissertation (2.5), composed at compile time from four role policies:
+/// `ResolvedSolver<Rheology, ContactLaw, Coupling, Geometry[, Turbulence]>`: the resolved CFD-DEM
+/// of the dissertation (2.5), composed at compile time from four role policies and an optional
+/// fifth:
 ///
 ///     using Solver = proppant::ResolvedSolver<proppant::rheology::Newtonian, proppant::dem::HertzMindlin,
 ///                                             proppant::coupling::FictitiousDomain<proppant::coupling::WithRotation>,
@@ -9,6 +10,17 @@
 ///
 /// A wrong combination fails to compile with one sentence naming the slot (solver/detail/
 /// role_checks.hpp, docs/troubleshooting.md).
+///
+/// The turbulence slot (argument 5, a cfd::TurbulenceModel, default cfd::NoTurbulence): the
+/// flow engine is cfd::IncompressibleFlow<Rheology, Turbulence>, so the eddy viscosity enters
+/// the momentum solve exactly as in the engine alone (cfd/viscosity_field.hpp: eta = eta_fluid +
+/// eta_t at cells and edges, k and epsilon advanced once per flow step), whichever scheme makes
+/// the step. Laminar (the default) is the very flow type of the four-argument solver,
+/// cfd::IncompressibleFlow<Rheology> (no eddy-viscosity pass: NoTurbulence::adds_viscosity is
+/// false), and the solver's name and checkpoint kind are unchanged; a turbulent solver's name
+/// ends in ", KEpsilon>" etc. Its checkpoint holds k and epsilon inside the flow section (the
+/// closure's save/load, with a digest of its constants). The particles' surfaces get no wall
+/// function (docs/turbulence.md, Limits); the lubrication uses the molecular viscosity.
 ///
 /// One coupled step (2.5.1 i-v), the order in code:
 ///   plan     N DEM sub-steps and the fluid step dt = N dt_DEM (coupling/coupling_interval.hpp);
@@ -36,10 +48,12 @@
 #include <filesystem>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "proppant/cfd/incompressible_flow.hpp"
+#include "proppant/cfd/turbulence.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/coupling/coupling_interval.hpp"
 #include "proppant/coupling/coupling_scheme.hpp"
@@ -65,22 +79,27 @@ struct ResolvedSolverParams {
 };
 
 /// Reached only when a role check fails: the static_asserts say what went wrong.
-template <class R, class L, class C, class G>
-class ResolvedSolver : solver::detail::RoleChecks<R, L, C, G> {};
+template <class R, class L, class C, class G, class T = cfd::NoTurbulence>
+class ResolvedSolver : solver::detail::RoleChecks<R, L, C, G, T> {};
 
-template <rheology::Rheology R, dem::ContactLaw L, coupling::CouplingScheme C, geometry::Geometry G>
+template <rheology::Rheology R, dem::ContactLaw L, coupling::CouplingScheme C, geometry::Geometry G,
+          cfd::TurbulenceModel T>
 requires coupling::CouplingAccepts<C, R>
-class ResolvedSolver<R, L, C, G> {
+class ResolvedSolver<R, L, C, G, T> {
  public:
   using Fluid = R;
   using Law = L;
   using Coupling = C;
   using Geo = G;
-  using Flow = cfd::IncompressibleFlow<R>;
+  using Turbulence = T;
+  /// Whether the turbulence slot holds a closure (false: laminar, the default).
+  static constexpr bool turbulent = !std::is_same_v<T, cfd::NoTurbulence>;
+  using Flow = cfd::IncompressibleFlow<R, T>;
   using Dem = dem::Simulation<L>;
   using Params = ResolvedSolverParams<L, C>;
 
-  /// The composed name, e.g. "ResolvedSolver<Newtonian, HertzMindlin, FictitiousDomain<WithRotation>, Box>".
+  /// The composed name, e.g. "ResolvedSolver<Newtonian, HertzMindlin, FictitiousDomain<WithRotation>, Box>"
+  /// (laminar) or "ResolvedSolver<Newtonian, HertzMindlin, DirectForcing, BranchedSlot, KEpsilon>".
   static std::string name() {
     std::string s = "ResolvedSolver<";
     s += R::name();
@@ -90,14 +109,22 @@ class ResolvedSolver<R, L, C, G> {
     s += C::name();
     s += ", ";
     s += G::name();
+    if constexpr (turbulent) {
+      s += ", ";
+      s += T::name();
+    }
     s += ">";
     return s;
   }
 
-  ResolvedSolver(G geometry, R fluid, std::vector<dem::Material> materials, Params params = {}, L law = L{})
+  /// `turbulence`: the closure with its parameters (its fields are allocated on the flow's grid;
+  /// set their initial state with flow().turbulence().set_state(...)).
+  ResolvedSolver(G geometry, R fluid, std::vector<dem::Material> materials, Params params = {}, L law = L{},
+                 T turbulence = T{})
       : geometry_(std::move(geometry)),
         params_(checked(params)),
-        flow_(geometry_.grid(), geometry_.boundary(), std::move(fluid), params_.flow, geometry_.solid_mask()),
+        flow_(geometry_.grid(), geometry_.boundary(), std::move(fluid), params_.flow, geometry_.solid_mask(),
+              std::move(turbulence)),
         dem_(geometry_.dem_domain(), std::move(materials), params_.dem, std::move(law)),
         coupling_(params_.coupling),
         interval_(params_.interval),
@@ -119,6 +146,9 @@ class ResolvedSolver<R, L, C, G> {
   const Dem& dem() const { return dem_; }
   const dem::ParticleSet& particles() const { return dem_.particles(); }
   const C& coupling() const { return coupling_; }
+  /// The turbulence closure (k, epsilon fields of a transported one: kinetic_energy(), dissipation()).
+  const T& turbulence() const { return flow_.turbulence(); }
+  T& turbulence() { return flow_.turbulence(); }
   const coupling::Lubrication& lubrication() const { return lubrication_; }
   /// Simulated time [s] (both engines' clocks).
   double time() const { return flow_.time(); }

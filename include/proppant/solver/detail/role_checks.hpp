@@ -6,6 +6,7 @@
 /// slot error, so the first line a user reads is the real mistake. docs/troubleshooting.md has
 /// one section per sentence; tests/compile_fail/ builds each and expects the sentence.
 
+#include "proppant/cfd/turbulence.hpp"
 #include "proppant/coupling/coupling_scheme.hpp"
 #include "proppant/dem/contact/contact_law.hpp"
 #include "proppant/geometry/geometry.hpp"
@@ -13,7 +14,7 @@
 
 namespace proppant::solver::detail {
 
-template <class R, class L, class C, class G>
+template <class R, class L, class C, class G, class T>
 struct RoleChecks {
   static constexpr bool is_rheology = rheology::Rheology<R>;
   static_assert(is_rheology,
@@ -29,6 +30,10 @@ struct RoleChecks {
                 "coupling::FictitiousDomain<coupling::WithoutRotation>, coupling::DirectForcing<>)");
   static constexpr bool is_geometry = geometry::Geometry<G>;
   static_assert(is_geometry, "ResolvedSolver: argument 4 must be a Geometry (geometry::Box)");
+  static constexpr bool is_turbulence = cfd::TurbulenceModel<T>;
+  static_assert(is_turbulence,
+                "ResolvedSolver: argument 5 must be a TurbulenceModel (cfd::NoTurbulence, the default; "
+                "cfd::KEpsilon; cfd::LaunderSharmaKEpsilon)");
   static constexpr bool coupling_accepts_fluid =
       !(is_rheology && is_coupling) || coupling::CouplingAccepts<C, R>;
   static_assert(coupling_accepts_fluid,
