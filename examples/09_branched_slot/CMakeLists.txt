@@ -4,7 +4,14 @@ if(TARGET proppant::mpi)
   target_link_libraries(example_09_branched_slot PRIVATE proppant::mpi)
 endif()
 proppant_add_usage_test(09_branched_slot 2 "option --figure: '6.99' is not valid; expected one of 6.3" --figure 6.99)
-proppant_add_usage_test(09_branched_slot 2 "option --re-s" --re-s 4000)
+proppant_add_usage_test(09_branched_slot 2 "option --re-s" --re-s 20000)
+proppant_add_usage_test(09_branched_slot 2 "option --re-s: .* with --rheology power-law" --re-s 4000 --rheology power-law)
+if(PROPPANT_BUILD_TESTS)
+  # A turbulent run (Re_s 4000: the k-epsilon slot and the turbulent inlet) at 2 cells/d for 5 ms.
+  add_test(NAME "example:09_branched_slot:turbulent Re_s 4000"
+           COMMAND example_09_branched_slot --beta 0.2 --re-s 4000 --cells-per-diameter 2 --t-end 0.005 --no-plot
+                   --out ${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot_turbulent)
+endif()
 proppant_add_usage_test(09_branched_slot 2 "option --rheology" --rheology bingham)
 if(PROPPANT_BUILD_TESTS)
   set(_out ${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot_figure)

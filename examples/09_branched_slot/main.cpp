@@ -26,9 +26,13 @@
 // order: byte-identical for any K) and DIR/figure_<F>.png; each case's counters.csv and ptc.csv
 // go to DIR/figure_<F>_cases/case_<i>/. Figures 6.5, 6.9 and 6.11 are drawn from the cases of
 // 6.4, 6.8 and 6.10. `tiny` is the two-case test sweep of ctest.
-// Not available (docs/studies.md): Re_s 4000 and 8000 (ResolvedSolver has no turbulence slot
-// yet, so the k-epsilon policy cannot be composed into the coupled run) and theta = 120 deg
-// (BranchedSlot takes theta in [15, 90]).
+// Turbulent cases (6.3.5, Figures 6.10/6.11: Re_s 4000 and 8000): above Re_s 2800 the run is
+// composed with the turbulence slot, ResolvedSolver<..., cfd::KEpsilon> (the standard k-epsilon
+// model with the scalable log-law wall function, docs/turbulence.md), the turbulent profile
+// (6.2)/(6.3) at the inlet and outlet 1 (BranchedSlot's SlotFlowRegime::turbulent), k and
+// epsilon at the inlet from 5 % intensity and a length scale of 0.07 hydraulic diameters (2 W1);
+// Newtonian only. Not available (docs/studies.md): theta = 120 deg (BranchedSlot takes theta in
+// [15, 90]).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -43,6 +47,7 @@
 
 #include "proppant/analysis/jamming.hpp"
 #include "proppant/analysis/ptc.hpp"
+#include "proppant/cfd/turbulence/k_epsilon.hpp"
 #include "proppant/geometry/branched_slot.hpp"
 #include "proppant/io/csv.hpp"
 #include "proppant/io/mpi_sweep.hpp"
@@ -56,6 +61,10 @@
 using namespace proppant;
 
 namespace {
+
+/// Above this slot Reynolds number (6.9) a run is turbulent (the laminar-turbulent transition of
+/// a slot, Re_m = Re_s / 2 ~ 1400): k-epsilon and the turbulent inlet profile (6.2)/(6.3).
+constexpr double turbulent_re_s = 2800.0;
 
 struct Case {
   double beta = 0.2, re_s = 1000.0, d_over_w2 = 0.2, theta_deg = 60.0, c = 0.15, d = 4e-4, rho_p = 2650.0;
@@ -89,6 +98,7 @@ geometry::BranchedSlot make_slot(const Case& k) {
   p.branch_fraction = k.beta;
   p.particle_density = k.rho_p;
   p.cells_per_diameter = k.cells_per_d;
+  if (k.re_s > turbulent_re_s) p.regime = geometry::SlotFlowRegime::turbulent;
   if (k.rheology == "power-law") {
     p.consistency = k.K;
     p.flow_index = k.n;
@@ -111,9 +121,25 @@ double flow_split(const Flow& flow) {
   return in > 0 ? branch / in : 0.0;
 }
 
-template <class Fluid>
+/// The k-epsilon closure of the turbulent cases: standard constants, the scalable wall function
+/// (the first cell lies at y+ ~ 2-3 here, where the standard one switches to the laminar shear),
+/// inlet k = 3/2 (I U)^2 with I = 5 %, epsilon = C_mu^(3/4) k^(3/2) / l with l = 0.07 (2 W1).
+cfd::KEpsilon turbulence_model(const geometry::BranchedSlot& slot) {
+  cfd::KEpsilon::Params kp;
+  kp.wall_function = cfd::WallFunctionKind::scalable;
+  const double u = slot.mean_velocity(), l = 0.07 * 2.0 * slot.width1();
+  const double k_in = 1.5 * (0.05 * u) * (0.05 * u);
+  const double eps_in = std::pow(kp.c_mu, 0.75) * k_in * std::sqrt(k_in) / l;
+  kp.inflow = [k_in, eps_in](const Vec3&) { return cfd::KEpsilonValue{k_in, eps_in}; };
+  kp.initial_k = k_in;
+  kp.initial_dissipation = eps_in;
+  return cfd::KEpsilon(kp);
+}
+
+template <class Fluid, class Turbulence = cfd::NoTurbulence>
 Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path& out) {
-  using Solver = ResolvedSolver<Fluid, dem::HertzMindlin, coupling::DirectForcing<>, geometry::BranchedSlot>;
+  using Solver =
+      ResolvedSolver<Fluid, dem::HertzMindlin, coupling::DirectForcing<>, geometry::BranchedSlot, Turbulence>;
   const geometry::BranchedSlot slot = make_slot(k);
   dem::Material m;  // E 5 MPa, nu 0.3 (as examples 07 and 08)
   m.density = k.rho_p;
@@ -130,7 +156,9 @@ Outcome run_with(const Case& k, const Fluid& fluid, const std::filesystem::path&
   p.dem.gravity = Vec3::Zero();
   p.dem.seed = static_cast<std::uint64_t>(k.seed);
   p.lubrication.enabled = k.lubrication;
-  Solver s(slot, fluid, {m}, p);
+  Turbulence turbulence;
+  if constexpr (Solver::turbulent) turbulence = turbulence_model(slot);
+  Solver s(slot, fluid, {m}, p, dem::HertzMindlin{}, std::move(turbulence));
   s.flow().set_velocity([&](const Vec3& x) { return slot.inlet().velocity(x, 0.0); });
   const auto walls = slot.walls();
   analysis::JamDetector jam(walls[2], walls[3]);  // the two branch walls from the entrance corners
@@ -181,6 +209,8 @@ Outcome run_case(const Case& k, const std::filesystem::path& out) {
     q.flow_index = k.n;
     return run_with(k, rheology::PowerLaw(q), out);
   }
+  if (k.re_s > turbulent_re_s)
+    return run_with<rheology::Newtonian, cfd::KEpsilon>(k, rheology::Newtonian({k.mu}), out);
   return run_with(k, rheology::Newtonian({k.mu}), out);
 }
 
@@ -232,7 +262,7 @@ std::vector<Case> figure_cases(const std::string& f, const Case& base, int seeds
       over_betas(k, table_6_1_betas, s1);
     }
   } else if (f == "6.10" || f == "6.11") {
-    for (double re : {1000.0, 2000.0}) {  // 4000, 8000: no turbulence slot in ResolvedSolver yet
+    for (double re : {1000.0, 2000.0, 4000.0, 8000.0}) {  // 4000, 8000: k-epsilon (turbulent_re_s)
       Case k = base;
       k.re_s = re;
       over_betas(k, table_6_1_betas, s1);
@@ -377,7 +407,8 @@ int run(int argc, char** argv) {
   proppant::examples::Args args("example_09_branched_slot",
                                 "particle transport coefficient of a branched slot (chapter 6)");
   args.real("--beta", k.beta, "fraction of the fluid entering the branch", 1e-4, 0.9)
-      .real("--re-s", k.re_s, "slot Reynolds number (6.9), laminar cases only", 1.0, 2800.0)
+      .real("--re-s", k.re_s, "slot Reynolds number (6.9); above 2800 turbulent (k-epsilon, Newtonian only)",
+            1.0, 1e4)
       .real("--d-over-w2", k.d_over_w2, "particle diameter / branch width", 0.05, 1.0)
       .real("--theta-deg", k.theta_deg, "branch angle [deg]", 15.0, 90.0)
       .choice("--rheology", k.rheology, {"newtonian", "power-law"}, "fluid")
@@ -401,6 +432,10 @@ int run(int argc, char** argv) {
       .flag("--no-plot", no_plot, "skip the PNG")
       .text("--out", out_dir, "output directory");
   args.parse(argc, argv);
+  if (k.re_s > turbulent_re_s && k.rheology != "newtonian")
+    throw proppant::examples::UsageError("option --re-s: " + std::to_string(k.re_s) + " with --rheology " +
+                                         k.rheology +
+                                         "; expected [1, 2800] (the turbulent cases are Newtonian)");
   const std::filesystem::path out = out_dir;
   if (!io::in_sweep_worker()) std::filesystem::create_directories(out);
   if (!figure.empty()) {
