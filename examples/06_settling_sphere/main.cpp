@@ -31,7 +31,9 @@
 // its peak: ten Cate's curves were not available as data.
 //
 // Usage: example_06_settling_sphere --case E1|E2|E3|E4 [--cells-per-diameter N (16)]
-//        [--scheme fictitious-domain|direct-forcing] [--t-end T (1.2 s)] [--threads N (1)] [--no-plot]
+//        [--scheme fictitious-domain|direct-forcing]
+//        [--fd-weighting interface-stencil|covered-fraction (FictitiousDomain only; interface-stencil)]
+//        [--t-end T (1.2 s)] [--threads N (1)] [--no-plot]
 //        --out DIR
 #include <algorithm>
 #include <chrono>
@@ -64,7 +66,7 @@ TenCateCase ten_cate(const std::string& name) {
 
 template <class Scheme>
 int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::filesystem::path& out,
-             bool plot, int threads) {
+             bool plot, int threads, typename Scheme::Params scheme = {}) {
   constexpr double tau_p_fraction = 0.1;
   using Solver = ResolvedSolver<rheology::Newtonian, dem::HertzMindlin, Scheme, geometry::Box>;
   const double d = 0.015, h = d / cells_per_d;
@@ -82,6 +84,7 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
   const double tau_p = 1120.0 * d * d / (18.0 * tc.viscosity);
   p.flow.max_time_step = std::min(0.25 * h / tc.terminal_velocity, tau_p_fraction * tau_p);
   p.dem.time_step = 1e-4;
+  p.coupling = scheme;
   dem::Material nylon;
   nylon.density = 1120.0;
   nylon.youngs_modulus = 5e6;
@@ -121,7 +124,7 @@ int simulate(const TenCateCase& tc, int cells_per_d, double t_end, const std::fi
 }
 
 int run(int argc, char** argv) {
-  std::string which = "E1", scheme = "direct-forcing", out_dir = ".";
+  std::string which = "E1", scheme = "direct-forcing", out_dir = ".", weighting = "interface-stencil";
   int cells_per_d = 16, threads = 1;
   double t_end = 1.2;
   bool no_plot = false;
@@ -130,6 +133,8 @@ int run(int argc, char** argv) {
   args.choice("--case", which, {"E1", "E2", "E3", "E4"}, "experiment of ten Cate et al. (2002)")
       .integer("--cells-per-diameter", cells_per_d, "cells per sphere diameter", 4, 64)
       .choice("--scheme", scheme, {"fictitious-domain", "direct-forcing"}, "coupling scheme")
+      .choice("--fd-weighting", weighting, {"interface-stencil", "covered-fraction"},
+              "FictitiousDomain's face weighting (FdWeighting)")
       .real("--t-end", t_end, "simulated time [s]", 0.0, 10.0)
       .integer("--threads", threads, "threads of the flow engine (OpenMP)", 1, 256)
       .flag("--no-plot", no_plot, "skip the PNG")
@@ -138,9 +143,13 @@ int run(int argc, char** argv) {
   const std::filesystem::path out = out_dir;
   std::filesystem::create_directories(out);
   const TenCateCase tc = ten_cate(which);
-  if (scheme == "fictitious-domain")
+  if (scheme == "fictitious-domain") {
+    coupling::FictitiousDomainParams fp;
+    fp.weighting = weighting == "covered-fraction" ? coupling::FdWeighting::covered_fraction
+                                                   : coupling::FdWeighting::interface_stencil;
     return simulate<coupling::FictitiousDomain<coupling::WithRotation>>(tc, cells_per_d, t_end, out, !no_plot,
-                                                                        threads);
+                                                                        threads, fp);
+  }
   return simulate<coupling::DirectForcing<>>(tc, cells_per_d, t_end, out, !no_plot, threads);
 }
 }  // namespace

@@ -113,3 +113,37 @@ TEST_CASE("Lubrication parameters are validated", "[coupling][lubrication][error
                     "Lubrication: min_gap_fraction = 0 is outside (0, 1)");
   CHECK_THROWS_WITH(Lubrication({}, 0.0), "Lubrication: grid_spacing = 0 is outside (0, inf)");
 }
+
+TEST_CASE(
+    "The held lubrication force is the damper integrated over the interval: never reverses the approach",
+    "[coupling][lubrication]") {
+  // A resolved solver holds the force over a fluid step of DEM sub-steps. Reference: the exact
+  // solution of m dv/dt = -c v over dt, impulse m v0 (1 - exp(-c dt / m)). The plain damper held
+  // over dt (explicit Euler) gives v1 = v0 (1 - c dt / m): for c dt / m > 2 the relative velocity
+  // grows in magnitude each step and flips sign (the 2 mm glass sphere on a floor of
+  // tests/solver/touching.test.cpp: c dt / m ~ 90).
+  const double mu = 0.05, h = 5e-4, a = 1e-3, gap = 1e-6, dt = 1e-3;
+  const double m = 2500.0 * 4.0 / 3.0 * pi * a * a * a;
+  const Lubrication lub({}, h);
+  const Vec3 n = Vec3::UnitZ(), v = Vec3(0, 0, -1e-3);
+  const double c = lub.wall_coefficient(mu, a, gap);
+  REQUIRE(c * dt / m > 50.0);
+  const Vec3 plain = lub.wall_force(mu, a, gap, n, v);
+  const Vec3 held = lub.held_wall_force(mu, a, gap, n, v, 1.0 / m, dt);
+  // Impulse of the exact damper; the held force never stops more than the approach itself.
+  CHECK_THAT(held.z() * dt, WithinRel(m * 1e-3 * -std::expm1(-c * dt / m), 1e-12));
+  CHECK(held.z() * dt <= m * 1e-3);
+  CHECK(plain.z() * dt > 50.0 * m * 1e-3);  // the plain force would reverse it 50-fold
+  // The soft limit c dt / m -> 0 gives back the plain force, and a fixed body (1/m = 0) too.
+  const double tiny = 1e-9;
+  CHECK_THAT(lub.held_wall_force(mu, a, gap, n, v, 1.0 / m, tiny).z(), WithinRel(plain.z(), 1e-6));
+  CHECK(lub.held_wall_force(mu, a, gap, n, v, 0.0, dt).z() == plain.z());
+  // The pair: reduced mass, equal and opposite, along the line of centres.
+  const Vec3 sep(2.0 * a + gap, 0, 0), v1(1e-3, 0, 0), v2(-1e-3, 0, 0);
+  const Vec3 f1 = lub.held_pair_force(mu, a, a, sep, v1, v2, 1.0 / m, 1.0 / m, dt);
+  const Vec3 f2 = lub.held_pair_force(mu, a, a, -sep, v2, v1, 1.0 / m, 1.0 / m, dt);
+  CHECK(f1.x() == -f2.x());
+  const double cp = lub.pair_coefficient(mu, a, a, gap), closing = 2e-3;
+  CHECK_THAT(-f1.x() * dt, WithinRel(0.5 * m * closing * -std::expm1(-cp * dt / (0.5 * m)), 1e-12));
+  CHECK(-f1.x() * dt <= 0.5 * m * closing);
+}

@@ -11,7 +11,7 @@
 ///                 rigid-body velocity u_rigid = v_p (WithoutRotation, (2.18)) or
 ///                 v_p + omega_p x r (WithRotation, (2.12)) prescribed INSIDE the implicit
 ///                 momentum solve (cfd/prescribed_velocity.hpp), then the projection. With
-///                 FdWeighting::interface_stencil (coupling/detail/fd_stencil.hpp):
+///                 FdWeighting::interface_stencil (the default; coupling/detail/fd_stencil.hpp):
 ///                 faces inside the sphere fixed at u_rigid, fluid faces next to them penalised by
 ///                 kappa mu / h^2 (u - u_rigid) with kappa from their distance to the surface, so
 ///                 that a near-wall linear profile is held exactly (second order; no 1/dt in the
@@ -45,6 +45,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -65,10 +66,10 @@ namespace proppant::coupling {
 enum class Imposition { in_solve, after_step };
 
 /// How the faces near the surface are weighted inside the solve (Imposition::in_solve only).
-///   - interface_stencil: faces inside the sphere fixed, fluid faces next to them
+///   - interface_stencil (default): faces inside the sphere fixed, fluid faces next to them
 ///     penalised from their signed distance to the surface (coupling/detail/fd_stencil.hpp): a
-///     linear near-wall profile held exactly, steady state free of dt;
-///   - covered_fraction (default): the covered fraction f as the blend weight u = (1 - f) u_row + f u_rigid
+///     linear near-wall profile held exactly, steady state free of dt (second order);
+///   - covered_fraction: the covered fraction f as the blend weight u = (1 - f) u_row + f u_rigid
 ///     (cfdemSolverIB's imposition; the represented sphere is smaller by O(h): first order).
 enum class FdWeighting { covered_fraction, interface_stencil };
 
@@ -77,12 +78,12 @@ struct FictitiousDomainParams {
   /// in_solve (default): inside the flow's implicit momentum solve; after_step: the literal
   /// impose-after-the-step order (leaks; kept to measure the difference).
   Imposition imposition = Imposition::in_solve;
-  /// in_solve only. covered_fraction stays the default: interface_stencil is the accurate one in
-  /// the held-sphere Stokes checks (docs/coupling.md), but in the multi-particle checkpoint
-  /// scenario (touching spheres on a floor, tests/solver/checkpoint_scenario.hpp) it let two
-  /// spheres overlap by 0.13 r at step 406 (DEM overlap check): not validated for moving,
-  /// touching particles.
-  FdWeighting weighting = FdWeighting::covered_fraction;
+  /// in_solve only. interface_stencil (default) is second order in the Stokes checks (array drag
+  /// -0.77 % at 16 cells/D; docs/coupling.md); covered_fraction is cfdemSolverIB's first-order
+  /// blend (-8.5 %), kept for comparison. The overlaps once seen with touching spheres came from
+  /// the explicitly held lubrication force, not from the weighting (docs/coupling.md, "touching
+  /// particles"; fixed in coupling/lubrication.hpp).
+  FdWeighting weighting = FdWeighting::interface_stencil;
   /// after_step only: imposition-projection passes per step, [1, 1000]. They do not stop the
   /// leak: array drag K 1.07 / 1.67 / 1.89 with 1 / 4 / 16 passes at nu dt/a^2 = 0.21
   /// (docs/coupling.md).
@@ -238,23 +239,98 @@ struct FictitiousDomain final {
             list.push_back({e.q, imposition_weight(e.fraction), e.arm});
         }
       }
-      for (int c = 0; c < 3; ++c)
-        for (const auto& e : faces_[i][static_cast<std::size_t>(c)])
+    }
+    for (int c = 0; c < 3; ++c) {
+      auto& handed = handed_[static_cast<std::size_t>(c)];
+      handed.clear();
+      if (stencil) {
+        hand_stencil_faces(flow, p, c, dt);
+        continue;
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        for (const auto& e : faces_[i][static_cast<std::size_t>(c)]) {
           prescribed_.add(c, e.q, e.weight, rigid_velocity(p, i, c, e.arm));
+          handed.push_back({i, e.arm, 0.0});
+        }
     }
     flow.set_prescribed_velocity(prescribed_);
     flow.step(dt);
     for (int c = 0; c < 3; ++c) {
       const std::vector<double>& imp = flow.prescribed_impulse(c);
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        for (const auto& e : faces_[i][static_cast<std::size_t>(c)]) {
-          const double dm = imp[k++];
-          f_imp_[i][c] += dm;
-          t_imp_[i] += e.arm.cross(Vec3::Unit(c) * dm);
-        }
+      const auto& handed = handed_[static_cast<std::size_t>(c)];
+      for (std::size_t k = 0; k < handed.size(); ++k) {
+        const double dm = imp[k] + handed[k].exchange;
+        f_imp_[handed[k].body][c] += dm;
+        t_imp_[handed[k].body] += handed[k].arm.cross(Vec3::Unit(c) * dm);
+      }
     }
     flow.clear_prescribed_velocity();
+  }
+
+  // The interface-stencil entries of component c, merged per face over the bodies
+  // (coupling/detail/fd_stencil.hpp; docs/coupling.md, "touching particles"). A face one body
+  // fixes (inside it) is solid: the penalties other bodies put on it are dropped (they correct a
+  // fluid row that is not there), and two bodies fixing one face (an overlap) hold it at their
+  // mean velocity. A fluid face penalised by several bodies carries the sum of their penalties,
+  // sum_e kappa_e (u - u_e) = K (u - u_bar), K = sum kappa_e, u_bar = sum kappa_e u_e / K (the
+  // engine would add the weights kappa / (1 + kappa) instead, which fixes a gap face that two
+  // penalties of kappa = 1 share at the mean velocity); and each body gets its own penalty's
+  // momentum s kappa_e (u_e - u), not the engine's share kappa_e / K of the total: the two
+  // differ by s kappa_e (u_e - u_bar), which sums to zero over the bodies (pure exchange) and is
+  // the squeeze resistance of the gap faces between two approaching spheres (the share alone
+  // gives both 0 in a symmetric approach). s = rho V (a - 1) / 3 = V dt mu sum_b h_b^-2 / 3 is the
+  // engine's stencil scale (cfd/prescribed_velocity.hpp, Crank-Nicolson beta = dt / (2 rho)),
+  // with the fluid's viscosity at zero shear rate (exact for a Newtonian fluid).
+  template <class Flow>
+  void hand_stencil_faces(const Flow& flow, const dem::ParticleSet& p, int c, double dt) {
+    const auto cc = static_cast<std::size_t>(c);
+    auto& handed = handed_[cc];
+    pending_.clear();
+    for (std::size_t i = 0; i < faces_.size(); ++i)
+      for (std::size_t k = 0; k < faces_[i][cc].size(); ++k) pending_.push_back({faces_[i][cc][k].q, i, k});
+    std::sort(pending_.begin(), pending_.end(), [](const Pending& x, const Pending& y) {
+      return x.q != y.q ? x.q < y.q : (x.body != y.body ? x.body < y.body : x.k < y.k);
+    });
+    const auto& g = flow.grid();
+    double sum_ih2 = 0.0;
+    for (int a = 0; a < 3; ++a) sum_ih2 += 1.0 / (g.spacing(a) * g.spacing(a));
+    const double mu = flow.fluid().viscosity(0.0);
+    const double scale =
+        std::isfinite(mu) ? g.spacing(0) * g.spacing(1) * g.spacing(2) * dt * mu * sum_ih2 / 3.0 : 0.0;
+    for (std::size_t g0 = 0; g0 < pending_.size();) {
+      std::size_t g1 = g0 + 1;
+      while (g1 < pending_.size() && pending_[g1].q == pending_[g0].q) ++g1;
+      const auto entry = [&](std::size_t m) -> const detail::StencilFace& {
+        return faces_[pending_[m].body][cc][pending_[m].k];
+      };
+      const auto velocity = [&](std::size_t m) {
+        return rigid_velocity(p, pending_[m].body, c, entry(m).arm);
+      };
+      bool fixed = false;
+      for (std::size_t m = g0; m < g1; ++m) fixed = fixed || entry(m).weight >= 1.0;
+      if (g1 == g0 + 1 || fixed) {  // one body, or solid: fixed entries only (weight 1 each)
+        for (std::size_t m = g0; m < g1; ++m) {
+          if (fixed && entry(m).weight < 1.0) continue;
+          prescribed_.add(c, entry(m).q, entry(m).weight, velocity(m));
+          handed.push_back({pending_[m].body, entry(m).arm, 0.0});
+        }
+      } else {
+        double big_k = 0.0, u_bar = 0.0;
+        for (std::size_t m = g0; m < g1; ++m) {
+          const double kappa = entry(m).weight / (1.0 - entry(m).weight);
+          big_k += kappa;
+          u_bar += kappa * velocity(m);
+        }
+        u_bar /= big_k;
+        const double w_all = big_k / (1.0 + big_k);
+        for (std::size_t m = g0; m < g1; ++m) {
+          const double kappa = entry(m).weight / (1.0 - entry(m).weight), u_e = velocity(m);
+          prescribed_.add(c, entry(m).q, std::max(w_all * kappa / big_k, 1e-300), u_e);
+          handed.push_back({pending_[m].body, entry(m).arm, scale * kappa * (u_e - u_bar)});
+        }
+      }
+      g0 = g1;
+    }
   }
 
   template <class Flow>
@@ -304,6 +380,17 @@ struct FictitiousDomain final {
   std::optional<SolidFraction> fraction_;
   std::vector<SphereCover> covers_;
   std::vector<std::array<std::vector<detail::StencilFace>, 3>> faces_;  // prescribed faces, per particle
+  struct Handed {           // one entry handed to the engine, in the order added
+    std::size_t body = 0;   // particle index
+    Vec3 arm;               // face minus centre
+    double exchange = 0.0;  // momentum added to the engine's share [kg m/s] (hand_stencil_faces)
+  };
+  struct Pending {
+    Index q;
+    std::size_t body, k;
+  };
+  std::array<std::vector<Handed>, 3> handed_;
+  std::vector<Pending> pending_;
   std::vector<std::uint64_t> inner_id_;
   std::vector<Vec3> inner_lin_, inner_ang_, inner_ang_now_, first_lin_, first_ang_, f_imp_, t_imp_;
 };

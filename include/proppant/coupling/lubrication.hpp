@@ -21,7 +21,17 @@
 /// Biegert et al. 2017), on by default. Use `enabled = false` for parity with the
 /// dissertation, which used no lubrication (seed 2.6). Only the normal term; shear parallel to
 /// a wall gets nothing from it. mu is the Newtonian viscosity (for a shear-thinning fluid the
-/// caller chooses which viscosity to pass; no source settles it). Units: SI.
+/// caller chooses which viscosity to pass; no source settles it).
+/// Held over a coupling interval: a resolved solver evaluates the force once per fluid step and
+/// holds it over the step's DEM sub-steps. As a plain damper F = -c v held over dt that is
+/// explicit Euler, unstable once c dt / m > 2: with c ~ 6 pi mu a^2 / h at the clamped gap it
+/// reaches c dt / m ~ 90 for a 2 mm glass sphere resting on a floor in 0.05 Pa s oil at a 1 ms
+/// fluid step, and the step-to-step sign flips of the held force pressed spheres 0.13 r into
+/// each other (docs/coupling.md, "touching particles"). held_pair_force / held_wall_force hand
+/// over instead the force whose impulse over dt is that of the damper integrated exactly,
+/// m v (1 - exp(-c dt / m)) (m the reduced mass of the pair, or the sphere's; c dt / m -> 0
+/// gives back c v): it can at most stop the relative normal approach within the interval and
+/// never reverses it. Units: SI.
 
 #include <algorithm>
 #include <cmath>
@@ -91,6 +101,32 @@ class Lubrication {
     const double c = wall_coefficient(viscosity, a, gap);
     if (c == 0.0) return Vec3::Zero();
     return c * (v_wall - v).dot(normal) * normal;
+  }
+
+  /// The coefficient c of a damper that acts on a body of inverse mass `inverse_mass` [1/kg]
+  /// (the pair's 1/m1 + 1/m2; 0 for a fixed body) over `interval` [s], replaced by the one
+  /// whose impulse equals the exact damper's: (1 - exp(-c dt / m)) m / dt <= min(c, m / dt).
+  static double held_coefficient(double c, double inverse_mass, double interval) {
+    const double x = c * inverse_mass * interval;
+    if (!(x > 1e-12)) return c;  // a fixed body, no interval, or no damper: the plain force
+    return -std::expm1(-x) / (inverse_mass * interval);
+  }
+  /// pair_force held over `interval` [s] (see the file comment); inverse masses [1/kg].
+  Vec3 held_pair_force(double viscosity, double a1, double a2, const Vec3& separation, const Vec3& v1,
+                       const Vec3& v2, double inverse_mass_1, double inverse_mass_2, double interval) const {
+    const double dist = separation.norm();
+    if (!(dist > 0.0)) return Vec3::Zero();
+    const double c = pair_coefficient(viscosity, a1, a2, dist - a1 - a2);
+    if (c == 0.0) return Vec3::Zero();
+    const Vec3 e = separation / dist;
+    return held_coefficient(c, inverse_mass_1 + inverse_mass_2, interval) * (v2 - v1).dot(e) * e;
+  }
+  /// wall_force held over `interval` [s]; inverse mass of the sphere [1/kg].
+  Vec3 held_wall_force(double viscosity, double a, double gap, const Vec3& normal, const Vec3& v,
+                       double inverse_mass, double interval, const Vec3& v_wall = Vec3::Zero()) const {
+    const double c = wall_coefficient(viscosity, a, gap);
+    if (c == 0.0) return Vec3::Zero();
+    return held_coefficient(c, inverse_mass, interval) * (v_wall - v).dot(normal) * normal;
   }
 
  private:

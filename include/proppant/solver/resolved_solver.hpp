@@ -152,19 +152,19 @@ class ResolvedSolver<R, L, C, G> {
   double step() {
     dem_.initialise();
     auto& P = dem_.particles();
+    double vmax = 0.0;
+    for (const auto& v : P.velocity) vmax = std::max(vmax, v.norm());
+    plan_ = interval_.plan(flow_.stable_time_step(), dem_max_step_, vmax, geometry_.grid().spacing(0));
     if (steps_ == 0) {
       // No fluid force yet: the first sub-steps still feel buoyancy (and lubrication).
       for (auto& f : P.external_force) f.setZero();
       for (auto& t : P.external_torque) t.setZero();
-      hand_over();
+      hand_over(plan_.fluid_step);
     }
-    double vmax = 0.0;
-    for (const auto& v : P.velocity) vmax = std::max(vmax, v.norm());
-    plan_ = interval_.plan(flow_.stable_time_step(), dem_max_step_, vmax, geometry_.grid().spacing(0));
     dem_.set_time_step(plan_.dem_step);                // dt = N dt_DEM: one clock
     dem_.run(plan_.substeps);                          // DEM: N sub-steps, fluid force held
     coupling_.fluid_step(flow_, P, plan_.fluid_step);  // fluid: flow, imposition, force
-    hand_over();                                       // buoyancy and lubrication, for the next step
+    hand_over(plan_.fluid_step);                       // buoyancy and lubrication, for the next step
     ++steps_;
     return plan_.fluid_step;
   }
@@ -200,8 +200,10 @@ class ResolvedSolver<R, L, C, G> {
   }
 
   /// Add buoyancy and lubrication to the scheme's hydrodynamic force, and make the DEM's next
-  /// first half-kick use the new external force.
-  void hand_over() {
+  /// first half-kick use the new external force. The lubrication force is held over the next
+  /// coupling interval (about `hold` [s], the fluid step), so it is the damper integrated
+  /// exactly over it (coupling/lubrication.hpp, held_*_force): stable at any c dt / m.
+  void hand_over(double hold) {
     auto& P = dem_.particles();
     const std::size_t n = P.position.size();
     const double rho = flow_.params().density;
@@ -217,7 +219,8 @@ class ResolvedSolver<R, L, C, G> {
       solver::detail::for_lubrication_pairs(
           P.position, P.radius, dom, reach, pairs_, [&](std::size_t i, std::size_t j, const Vec3& sep) {
             const Vec3 f =
-                lubrication_.pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j]);
+                lubrication_.held_pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j],
+                                             P.inverse_mass[i], P.inverse_mass[j], hold);
             P.external_force[i] += f;
             P.external_force[j] -= f;
           });
@@ -225,8 +228,8 @@ class ResolvedSolver<R, L, C, G> {
         for (const auto& w : walls_) {
           const dem::WallTouch t =
               std::visit([&](const auto& wall) { return wall.closest(P.position[i]); }, w);
-          P.external_force[i] +=
-              lubrication_.wall_force(mu, P.radius[i], t.distance - P.radius[i], t.normal, P.velocity[i]);
+          P.external_force[i] += lubrication_.held_wall_force(
+              mu, P.radius[i], t.distance - P.radius[i], t.normal, P.velocity[i], P.inverse_mass[i], hold);
         }
     }
   }
