@@ -26,9 +26,9 @@
 //
 // Status (docs/coupling.md, docs/validation.md): DirectForcing is stable at these density
 // ratios and its peak converges from below (E1: -16.5 / -8.7 / -4.9 % at 4 / 6 / 10 cells/D;
-// E4: -9.3 / -5.7 / -4.4 % at 4 / 5 / 6 cells/D). FictitiousDomain is not validated here (its
-// imposition leaks with the step, docs/coupling.md). The history is compared only through
-// its peak: ten Cate's curves were not available as data.
+// E4: -9.3 / -5.7 / -4.4 % at 4 / 5 / 6 cells/D). FictitiousDomain<WithRotation> with its default
+// interface stencil: E4 at 6 cells/D 0.12126 m/s (-0.80 %); E1-E3 not run with it. The history
+// is compared only through its peak: ten Cate's curves were not available as data.
 //
 // Usage: example_06_settling_sphere --case E1|E2|E3|E4 [--cells-per-diameter N (16)]
 //        [--scheme fictitious-domain|direct-forcing]
