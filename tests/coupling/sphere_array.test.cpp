@@ -92,7 +92,7 @@ TEST_CASE(
     "converging faster than first order and independent of dt",
     "[coupling][fictitious-domain][sphere-array]") {
   // Reference: Zick & Homsy (1982), Table 2, K = 4.292 at phi = 0.125 (see above). Weighting
-  // FdWeighting::interface_stencil (opt-in, coupling/detail/fd_stencil.hpp): faces inside the
+  // FdWeighting::interface_stencil (the default, coupling/detail/fd_stencil.hpp): faces inside the
   // sphere fixed, fluid faces next to them penalised from their distance to the surface, inside
   // the flow's Crank-Nicolson solve. Measured K = 4.2117 / 4.2490 / 4.2589 / 4.2724 at
   // n = 16 / 24 / 26 / 32 (D/h = 9.9 / 14.9 / 16.1 / 19.9): -1.87 / -1.00 / -0.77 / -0.46 %,
