@@ -6,10 +6,11 @@
 // 16 x 16 x 24 cells of 0.5 mm, spheres of 2 mm (4 cells per diameter). Used by
 // checkpoint.test.cpp (in-process) and checkpoint_driver.cpp (the SIGKILL test).
 // Stiffness: 1e6 Pa spheres with a 5e-5 s DEM step (the in-process tests); the SIGKILL driver
-// runs 40 steps, and after FictitiousDomain's fixed-face snap (coupling/fictitious_domain.hpp) a
-// pair of those very soft spheres passed the DEM's 10 % overlap alarm at DEM step 569 of its FD
-// run, so the driver asks for 4e6 Pa and a 2.5e-5 s step (inside 0.2 of the Rayleigh/Hertz
-// time). What both test is unchanged: bitwise resume.
+// asks for 4e6 Pa and a 2.5e-5 s step (inside 0.2 of the Rayleigh/Hertz time). It was raised
+// when a pair of 1e6 Pa spheres passed the DEM's 10 % overlap alarm at DEM step 569 of its FD
+// run; the cause was the lubrication force held explicitly over the fluid step (c dt / m ~ 90 for
+// the sphere on the floor), since integrated exactly over the interval (coupling/lubrication.hpp;
+// touching.test.cpp). Kept: what both test is unchanged, bitwise resume.
 #include <string>
 
 #include "proppant/solver.hpp"
