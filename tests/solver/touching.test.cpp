@@ -41,8 +41,8 @@ TEMPLATE_LIST_TEST_CASE(
   }
   INFO(TestType::name() << ": largest overlap / r " << worst_pair << " (pairs), " << worst_wall
                         << " (floor)");
-  // Hertz: the weight of the three spheres above presses 1e6 Pa spheres ~0.5 % of r together; 2 %
-  // is a quarter of the margin to the DEM's 10 % alarm and 8x the measured value.
+  // Hertz: the submerged weight of one sphere presses a 1e6 Pa pair ~0.2 % of r together; 2 %
+  // is a fifth of the DEM's 10 % alarm and 6-7x the measured values.
   CHECK(worst_pair < 0.02);
   CHECK(worst_wall < 0.02);
 }
