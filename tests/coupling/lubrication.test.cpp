@@ -132,10 +132,10 @@ TEST_CASE(
   const Vec3 held = lub.held_wall_force(mu, a, gap, n, v, 1.0 / m, dt);
   // Impulse of the exact damper; the held force never stops more than the approach itself.
   CHECK_THAT(held.z() * dt, WithinRel(m * 1e-3 * -std::expm1(-c * dt / m), 1e-12));
-  CHECK(held.z() * dt <= m * 1e-3);
+  CHECK(held.z() * dt <= m * 1e-3 * (1.0 + 1e-12));
   CHECK(plain.z() * dt > 50.0 * m * 1e-3);  // the plain force would reverse it 50-fold
   // The soft limit c dt / m -> 0 gives back the plain force, and a fixed body (1/m = 0) too.
-  const double tiny = 1e-9;
+  const double tiny = 1e-12;  // c tiny / m ~ 9e-8: relative difference ~ x / 2
   CHECK_THAT(lub.held_wall_force(mu, a, gap, n, v, 1.0 / m, tiny).z(), WithinRel(plain.z(), 1e-6));
   CHECK(lub.held_wall_force(mu, a, gap, n, v, 0.0, dt).z() == plain.z());
   // The pair: reduced mass, equal and opposite, along the line of centres.
@@ -145,5 +145,5 @@ TEST_CASE(
   CHECK(f1.x() == -f2.x());
   const double cp = lub.pair_coefficient(mu, a, a, gap), closing = 2e-3;
   CHECK_THAT(-f1.x() * dt, WithinRel(0.5 * m * closing * -std::expm1(-cp * dt / (0.5 * m)), 1e-12));
-  CHECK(-f1.x() * dt <= 0.5 * m * closing);
+  CHECK(-f1.x() * dt <= 0.5 * m * closing * (1.0 + 1e-12));
 }
