@@ -106,15 +106,8 @@ PRESSURE_SOLVERS = {
 }
 
 
-def run_timed(cmd, **kw):
-    """Run cmd; return (wall seconds, CPU seconds user + sys of the child)."""
-    r0 = os.times()
-    t0 = time.perf_counter()
-    subprocess.run(cmd, check=True, **kw)
-    wall = time.perf_counter() - t0
-    r1 = os.times()
-    return wall, (r1.children_user - r0.children_user) + (r1.children_system - r0.children_system)
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from peer_timing import run_timed  # noqa: E402  (bench/peers/peer_timing.py)
 
 def write_case(case, n, re, t_end, courant, pressure_solver="GAMG"):
     os.makedirs(os.path.join(case, "system"))
