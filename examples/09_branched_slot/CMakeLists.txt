@@ -4,7 +4,14 @@ if(TARGET proppant::mpi)
   target_link_libraries(example_09_branched_slot PRIVATE proppant::mpi)
 endif()
 proppant_add_usage_test(09_branched_slot 2 "option --figure: '6.99' is not valid; expected one of 6.3" --figure 6.99)
-proppant_add_usage_test(09_branched_slot 2 "option --re-s" --re-s 4000)
+proppant_add_usage_test(09_branched_slot 2 "option --re-s" --re-s 20000)
+proppant_add_usage_test(09_branched_slot 2 "option --re-s: .* with --rheology power-law" --re-s 4000 --rheology power-law)
+if(PROPPANT_BUILD_TESTS)
+  # A turbulent run (Re_s 4000: the k-epsilon slot and the turbulent inlet) at 2 cells/d for 5 ms.
+  add_test(NAME "example:09_branched_slot:turbulent Re_s 4000"
+           COMMAND example_09_branched_slot --beta 0.2 --re-s 4000 --cells-per-diameter 2 --t-end 0.005 --no-plot
+                   --out ${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot_turbulent)
+endif()
 proppant_add_usage_test(09_branched_slot 2 "option --rheology" --rheology bingham)
 if(PROPPANT_BUILD_TESTS)
   set(_out ${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot_figure)
@@ -12,6 +19,18 @@ if(PROPPANT_BUILD_TESTS)
   add_test(NAME "example:09_branched_slot:figure tiny, 2 processes"
            COMMAND example_09_branched_slot ${_tiny} --jobs 2 --out ${_out}/procs2)
   set_tests_properties("example:09_branched_slot:figure tiny, 2 processes" PROPERTIES FIXTURES_SETUP ex09_procs2
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The tiny run's flow bookkeeping closes (inlet + inflow through the mask's solid faces = outlets).
+  set_tests_properties("example:09_branched_slot" PROPERTIES FIXTURES_SETUP ex09_tiny)
+  add_test(NAME "example:09_branched_slot:flow bookkeeping closes"
+           COMMAND ${CMAKE_COMMAND} -DCSV=${PROPPANT_EXAMPLE_OUTPUT_DIR}/09_branched_slot/flow_split.csv -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_flow_split.cmake)
+  set_tests_properties("example:09_branched_slot:flow bookkeeping closes" PROPERTIES FIXTURES_REQUIRED ex09_tiny)
+  # Figure 6.7's sweep returns one row per counter-1 crossing (a variable number per case).
+  add_test(NAME "example:09_branched_slot:figure 6.7, counter-1 crossings"
+           COMMAND example_09_branched_slot --figure 6.7 --cells-per-diameter 2 --t-end 0.02 --no-plot
+                   --out ${_out}/fig67)
+  set_tests_properties("example:09_branched_slot:figure 6.7, counter-1 crossings" PROPERTIES
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   if(TARGET proppant::mpi)
     # Configured with MPI: the mpirun run must exist and pass (a missing mpiexec fails here, loudly).
