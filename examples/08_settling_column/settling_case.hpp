@@ -50,7 +50,9 @@ struct Case {
 
 /// The lubrication clamp h_min / a that keeps the held (explicit) lubrication force stable.
 /// The force F = c (v_rel . e) e is computed once per fluid step and held over its N DEM
-/// sub-steps, so it damps the normal relative velocity as explicit Euler: u -> (1 - c dt / m) u.
+/// sub-steps; held as the plain damper it acts as explicit Euler: u -> (1 - c dt / m) u. (The
+/// solver now holds the exactly integrated damper instead, Lubrication::held_*_force, stable at
+/// any c dt / m; the clamp is kept because the chapter 4 runs in docs/studies.md used it.)
 /// For c dt / m > 1 it reverses u, for > 2 it amplifies it (docs/studies.md, chapter 4: the
 /// runs that stopped with the Courant alarm). The sphere-wall coefficient 6 pi mu a^2 (1/h - 1/h_c)
 /// with the sphere's mass m is the larger one (a pair of equal spheres: a quarter of it over
