@@ -185,7 +185,7 @@ struct DirectForcing final {
   /// Hash of the parameters (and kernel) a checkpoint's carried state belongs to.
   std::uint64_t configuration_digest() const {
     return io::digest_of(params_.retraction, params_.forcing_iterations, params_.fraction.subdivision_levels,
-                         Kernel::half_width);
+                         static_cast<int>(params_.fraction.method), Kernel::half_width);
   }
   void save(io::BinaryOut& out) const {
     out << static_cast<std::uint64_t>(states_.size());

@@ -178,8 +178,9 @@ struct FictitiousDomain final {
 
   /// Hash of the parameters a checkpoint's carried state belongs to.
   std::uint64_t configuration_digest() const {
-    return io::digest_of(params_.fraction.subdivision_levels, static_cast<int>(params_.imposition),
-                         params_.constraint_iterations, static_cast<int>(params_.weighting));
+    return io::digest_of(params_.fraction.subdivision_levels, static_cast<int>(params_.fraction.method),
+                         static_cast<int>(params_.imposition), params_.constraint_iterations,
+                         static_cast<int>(params_.weighting));
   }
   void save(io::BinaryOut& out) const {
     out << static_cast<std::uint64_t>(inner_id_.size());
