@@ -1,17 +1,21 @@
 // Instruction-count and CPU driver for the cases of bench_coupling_overhead (the machine is
 // shared and noisy: callgrind's instruction counts are noise-free).
-//   coupling_step_ir CASE [STEPS]   CASE in {bare_slot, bare_3d_slot, df_slot, fd_slot,
+//   coupling_step_ir CASE [STEPS [DUMP]]   CASE in {bare_slot, bare_3d_slot, df_slot, fd_slot,
 //                                            bare_cube, bare_3d_cube, df_cube, fd_cube}
 // One warm-up step (plans, covers), then STEPS (default 3) measured steps, each bracketed by
 // CALLGRIND_TOGGLE_COLLECT (a no-op outside valgrind). Instructions per step:
 //   valgrind --tool=callgrind --collect-atstart=no ./coupling_step_ir df_slot 1
 // and read "Collected" (or callgrind_annotate). CPU: prints the median process CPU time per
-// step (std::clock) over the STEPS steps.
+// step (std::clock) over the STEPS steps. With DUMP, the coupled cases then write the raw
+// doubles of the particles' held forces and torques and of the three velocity fields to the
+// file DUMP (compare two builds with cmp: a change meant to be bitwise neutral must give the
+// same bytes).
 #include <valgrind/callgrind.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +40,20 @@ int run(const std::function<void()>& step, int steps, const char* name) {
   std::printf("%s: %d steps, median CPU %.4f s per step\n", name, steps, t[t.size() / 2]);
   return 0;
 }
+template <class Solver>
+void dump(const Solver& s, const char* path) {
+  std::ofstream out(path, std::ios::binary);
+  const auto put = [&out](const double* d, std::size_t n) {
+    out.write(reinterpret_cast<const char*>(d), static_cast<std::streamsize>(n * sizeof(double)));
+  };
+  const auto& p = s.particles();
+  for (std::size_t i = 0; i < p.position.size(); ++i) {
+    put(p.external_force[i].data(), 3);
+    put(p.external_torque[i].data(), 3);
+  }
+  for (int c = 0; c < 3; ++c)
+    put(s.flow().velocity(c).data(), static_cast<std::size_t>(s.flow().velocity(c).storage_size()));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,11 +70,15 @@ int main(int argc, char** argv) {
   }
   if (c == "df_slot" || c == "df_cube") {
     DF s = make_case<DF>(slot);
-    return run([&] { s.step(); }, steps, c.c_str());
+    const int rc = run([&] { s.step(); }, steps, c.c_str());
+    if (argc > 3) dump(s, argv[3]);
+    return rc;
   }
   if (c == "fd_slot" || c == "fd_cube") {
     FD s = make_case<FD>(slot);
-    return run([&] { s.step(); }, steps, c.c_str());
+    const int rc = run([&] { s.step(); }, steps, c.c_str());
+    if (argc > 3) dump(s, argv[3]);
+    return rc;
   }
   std::fprintf(stderr, "unknown case '%s'\n", c.c_str());
   return 2;

@@ -113,13 +113,28 @@ struct DirectForcing final {
         const Vec3 arm = shell.marker_radius * shell.direction[l];
         const Vec3 X = x + arm;
         if (!active(g, X)) continue;
-        markers_.push_back({i, l, X, v + w.cross(arm), shell.marker_volume});
+        markers_.push_back({i, l, X, v + w.cross(arm), shell.marker_volume, false, 0});
       }
     }
-    // Kernel weights of every marker and component, once per step for the 2 N_s + 1 sweeps.
-    stencils_.resize(3 * markers_.size());
-    for (std::size_t k = 0; k < markers_.size(); ++k)
-      detail::make_stencils<Kernel>(g, periodic_, markers_[k].X, &stencils_[3 * k]);
+    // Kernel weights of every marker and component, once per step for the 2 N_s + 1 sweeps:
+    // compact (RegularStencils) where the support needs no wrap and meets no wall, else the
+    // three general Stencils.
+    sx_ = g.cells(0) + 3;
+    sxy_ = sx_ * (g.cells(1) + 3);
+    regular_.clear();
+    stencils_.clear();
+    for (auto& mk : markers_) {
+      regular_.emplace_back();
+      mk.regular = detail::make_regular<Kernel>(g, mk.X, sx_, sxy_, regular_.back());
+      if (mk.regular) {
+        mk.slot = regular_.size() - 1;
+      } else {
+        regular_.pop_back();
+        mk.slot = stencils_.size();
+        stencils_.resize(stencils_.size() + 3);
+        detail::make_stencils<Kernel>(g, periodic_, mk.X, &stencils_[mk.slot]);
+      }
+    }
     // The forcing carried from the previous step enters the predictor as a body force (inside
     // the Crank-Nicolson solve, so that it is diffused with the flow); the N_s direct passes
     // then correct the slip left on this step's u* and are added to the carried forcing.
@@ -133,8 +148,10 @@ struct DirectForcing final {
         for (std::size_t k = 0; k < markers_.size(); ++k) {
           const Marker& mk = markers_[k];
           for (int c = 0; c < 3; ++c) {
-            const double ul =
-                detail::interpolate(stencils_[3 * k + static_cast<std::size_t>(c)], f.velocity(c).data());
+            const double* u = f.velocity(c).data();
+            const double ul = mk.regular
+                                  ? detail::interpolate3(regular_[mk.slot], c, sx_, sxy_, u)
+                                  : detail::interpolate(stencils_[mk.slot + static_cast<std::size_t>(c)], u);
             slip_[k][c] = (mk.target[c] - ul) / step;
           }
         }
@@ -215,6 +232,8 @@ struct DirectForcing final {
     std::size_t particle = 0, index = 0;
     Vec3 X = Vec3::Zero(), target = Vec3::Zero();
     double volume = 0.0;
+    bool regular = false;  // its stencils are regular_[slot], else stencils_[slot .. slot + 2]
+    std::size_t slot = 0;
   };
 
   struct State {
@@ -260,7 +279,11 @@ struct DirectForcing final {
     const double scale = mk.volume / (g.spacing(0) * g.spacing(1) * g.spacing(2));
     for (int c = 0; c < 3; ++c) {
       if (du[c] == 0.0) continue;
-      detail::spread(stencils_[3 * k + static_cast<std::size_t>(c)], du[c] * scale, target(c).data());
+      double* u = target(c).data();
+      if (mk.regular)
+        detail::spread3(regular_[mk.slot], c, sx_, sxy_, du[c] * scale, u);
+      else
+        detail::spread(stencils_[mk.slot + static_cast<std::size_t>(c)], du[c] * scale, u);
     }
   }
 
@@ -301,7 +324,9 @@ struct DirectForcing final {
   Params params_;
   std::optional<SolidFraction> fraction_;
   std::vector<Marker> markers_;
-  std::vector<detail::Stencil<Kernel>> stencils_;  // per marker and component, this step's
+  std::vector<detail::RegularStencils<Kernel>> regular_;  // this step's, of the regular markers
+  std::vector<detail::Stencil<Kernel>> stencils_;         // this step's, 3 per other marker
+  Index sx_ = 0, sxy_ = 0;                                // y and z strides of the field layout
   std::vector<Vec3> slip_;
   std::array<bool, 3> periodic_{};
   std::deque<std::pair<double, MarkerShell>> shells_;  // stable references

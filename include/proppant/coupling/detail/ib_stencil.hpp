@@ -96,6 +96,108 @@ void make_stencils(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, c
   }
 }
 
+/// The three components' stencils of one marker whose support needs neither a periodic wrap
+/// nor a wall (every 1D factor has the kernel's full point count at consecutive writable
+/// faces, the usual case): per axis the face-normal and the cell-centred weights and the
+/// offset of their first face, about a third of the three Stencils' bytes. interpolate3 and
+/// spread3 visit the points of each component in visit_stencil's order with its weights (the
+/// same sums, bit for bit), with compile-time loop bounds.
+template <class Kernel>
+struct RegularStencils {
+  static constexpr int points = static_cast<int>(2.0 * Kernel::half_width);  // nonzero weights per axis
+  std::array<std::array<double, points>, 6> w{};  // [2 a] face-normal, [2 a + 1] cell-centred along axis a
+  Index base[3] = {0, 0, 0};                      // per component, the offset of its first point
+};
+
+/// Axis a of a regular marker (RegularStencils): the weights w and the offset of the first of
+/// the P consecutive faces point x reaches along a, the same values as make_stencil_axis's;
+/// false when the factor is not regular (a wrap, a face outside the box or a wall face in reach,
+/// fewer nonzero weights).
+template <class Kernel>
+bool regular_axis(const cfd::MacGrid& g, int a, bool normal, const Vec3& x, Index stride,
+                  std::array<double, RegularStencils<Kernel>::points>& w, Index& off) {
+  constexpr int P = RegularStencils<Kernel>::points;
+  constexpr int width = StencilAxis<Kernel>::width;
+  const double xi = (x[a] - g.origin()[a]) / g.spacing(a) - (normal ? 0.0 : 0.5);
+  const auto lo = static_cast<Index>(std::ceil(xi - Kernel::half_width));
+  double wt[width];
+  for (int m = 0; m < width; ++m) wt[m] = Kernel::phi(xi - static_cast<double>(lo + m));
+  int first = 0;
+  while (first < width && !(wt[first] > 0.0)) ++first;
+  if (first + P > width) return false;
+  for (int m = 0; m < width; ++m)
+    if ((m >= first && m < first + P) != (wt[m] > 0.0)) return false;
+  const Index j0 = lo + first, n = g.cells(a);
+  // Writable faces only: 1..n-1 for the normal component (0 and n are walls, or wrap), cells 0..n-1.
+  if (j0 < (normal ? 1 : 0) || j0 + P - 1 > n - 1) return false;
+  for (int m = 0; m < P; ++m) w[static_cast<std::size_t>(m)] = wt[first + m];
+  off = (j0 + 1) * stride;
+  return true;
+}
+
+/// The RegularStencils of point x; false (out partly written) when one of its factors is not
+/// regular (then make_stencils gives the general stencils).
+template <class Kernel>
+bool make_regular(const cfd::MacGrid& g, const Vec3& x, Index sx, Index sxy, RegularStencils<Kernel>& out) {
+  const Index stride[3] = {1, sx, sxy};
+  Index off[6] = {0, 0, 0, 0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    for (int kind = 0; kind < 2; ++kind)
+      if (!regular_axis<Kernel>(g, a, kind == 0, x, stride[a], out.w[static_cast<std::size_t>(2 * a + kind)],
+                                off[2 * a + kind]))
+        return false;
+  for (int c = 0; c < 3; ++c) {
+    Index b = 0;
+    for (int a = 0; a < 3; ++a) b += off[2 * a + (a == c ? 0 : 1)];
+    out.base[c] = b;
+  }
+  return true;
+}
+
+/// Interpolation of component c through a marker's RegularStencils (interpolate's sum).
+template <class Kernel>
+double interpolate3(const RegularStencils<Kernel>& st, int c, Index sx, Index sxy, const double* u) {
+  constexpr int P = RegularStencils<Kernel>::points;
+  const auto& wx = st.w[c == 0 ? 0 : 1];
+  const auto& wy = st.w[c == 1 ? 2 : 3];
+  const auto& wz = st.w[c == 2 ? 4 : 5];
+  double wxy[P][P];
+  for (int j = 0; j < P; ++j)
+    for (int i = 0; i < P; ++i) wxy[j][i] = wx[static_cast<std::size_t>(i)] * wy[static_cast<std::size_t>(j)];
+  const double* p = u + st.base[c];
+  double sum = 0.0;
+  for (int k = 0; k < P; ++k) {
+    const double z = wz[static_cast<std::size_t>(k)];
+    for (int j = 0; j < P; ++j) {
+      const double* row = p + j * sx + k * sxy;
+      for (int i = 0; i < P; ++i) sum += wxy[j][i] * z * row[i];
+    }
+  }
+  return sum;
+}
+
+/// u += d * weight over component c's points through a marker's RegularStencils (spread's).
+/// The weights are copied first and each row is read before it is written, so that the
+/// compiler needs no run-time aliasing checks (they cost more than the 27 updates).
+template <class Kernel>
+void spread3(const RegularStencils<Kernel>& st, int c, Index sx, Index sxy, double d, double* u) {
+  constexpr int P = RegularStencils<Kernel>::points;
+  const std::array<double, P> wx = st.w[c == 0 ? 0 : 1], wy = st.w[c == 1 ? 2 : 3], wz = st.w[c == 2 ? 4 : 5];
+  double wxy[P][P];
+  for (int j = 0; j < P; ++j)
+    for (int i = 0; i < P; ++i) wxy[j][i] = wx[static_cast<std::size_t>(i)] * wy[static_cast<std::size_t>(j)];
+  double* p = u + st.base[c];
+  for (int k = 0; k < P; ++k) {
+    const double z = wz[static_cast<std::size_t>(k)];
+    for (int j = 0; j < P; ++j) {
+      double* row = p + j * sx + k * sxy;
+      double v[P];
+      for (int i = 0; i < P; ++i) v[i] = row[i] + d * (wxy[j][i] * z);
+      for (int i = 0; i < P; ++i) row[i] = v[i];
+    }
+  }
+}
+
 /// Visit a stencil: f(linear index, weight, writable), x fastest; the weight is
 /// w_x w_y w_z, multiplied in that order.
 template <class Kernel, class F>
