@@ -99,8 +99,8 @@ void make_stencils(const cfd::MacGrid& g, const std::array<bool, 3>& periodic, c
 /// The three components' stencils of one marker whose support needs neither a periodic wrap
 /// nor a wall (every 1D factor has the kernel's full point count at consecutive writable
 /// faces, the usual case): per axis the face-normal and the cell-centred weights and the
-/// offset of their first face, about a third of the three Stencils' bytes. interpolate3 and
-/// spread3 visit the points of each component in visit_stencil's order with its weights (the
+/// offset of their first face (168 bytes against 3 x 216 for RomaPeskinBerger3). interpolate3
+/// and spread3 visit the points of each component in visit_stencil's order with its weights (the
 /// same sums, bit for bit), with compile-time loop bounds.
 template <class Kernel>
 struct RegularStencils {
