@@ -48,8 +48,10 @@ void BM_CoplanarProductDense(benchmark::State& state) {
 }
 BENCHMARK(BM_CoplanarProductDense)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
-// Uniform pressure on the whole square: operator set-up + Jacobi-GMRES to 1e-10.
-void BM_CoplanarSolveFftGmres(benchmark::State& state) {
+// Uniform pressure on the whole square: operator set-up + GMRES to 1e-10 with the preconditioner
+// that make_preconditioner(system) builds (its set-up is timed too).
+template <class MakePreconditioner>
+void coplanar_solve(benchmark::State& state, MakePreconditioner make_preconditioner) {
   const CoplanarGrid g = square(state.range(0));
   int iters = 0;
   for (auto _ : state) {
@@ -57,12 +59,18 @@ void BM_CoplanarSolveFftGmres(benchmark::State& state) {
     const CoplanarOpeningSystem sys{&op, std::vector<char>(static_cast<std::size_t>(g.size()), 1)};
     VecX d3;
     const auto r = gmres(sys, VecX::Constant(g.size(), -1e6), d3, GmresParams{1e-10, 100, 10000},
-                         JacobiPreconditioner(sys.diagonal()));
+                         make_preconditioner(sys));
     iters = r.iterations;
     benchmark::DoNotOptimize(d3.data());
   }
   state.counters["gmres_iterations"] = iters;
   state.SetItemsProcessed(state.iterations() * g.size());
+}
+
+// Jacobi-GMRES.
+void BM_CoplanarSolveFftGmres(benchmark::State& state) {
+  coplanar_solve(state,
+                 [](const CoplanarOpeningSystem& sys) { return JacobiPreconditioner(sys.diagonal()); });
 }
 BENCHMARK(BM_CoplanarSolveFftGmres)
     ->Arg(64)
@@ -74,19 +82,9 @@ BENCHMARK(BM_CoplanarSolveFftGmres)
 // The same solve preconditioned by tile block Jacobi (exact kernel entries of each tile x tile
 // patch, LU-factorised): args = grid side, tile side. Set-up (operator + factorisation) included.
 void BM_CoplanarSolveFftGmresTiles(benchmark::State& state) {
-  const CoplanarGrid g = square(state.range(0));
-  int iters = 0;
-  for (auto _ : state) {
-    const CoplanarOperator op(g, rock);
-    const CoplanarOpeningSystem sys{&op, std::vector<char>(static_cast<std::size_t>(g.size()), 1)};
-    VecX d3;
-    const auto r = gmres(sys, VecX::Constant(g.size(), -1e6), d3, GmresParams{1e-10, 100, 10000},
-                         CoplanarTilePreconditioner(sys, state.range(1)));
-    iters = r.iterations;
-    benchmark::DoNotOptimize(d3.data());
-  }
-  state.counters["gmres_iterations"] = iters;
-  state.SetItemsProcessed(state.iterations() * g.size());
+  coplanar_solve(state, [&](const CoplanarOpeningSystem& sys) {
+    return CoplanarTilePreconditioner(sys, state.range(1));
+  });
 }
 BENCHMARK(BM_CoplanarSolveFftGmresTiles)
     ->Args({64, 8})

@@ -1,24 +1,16 @@
 """Figures 7.2 and 7.4-7.11 from the CSV files of example 05 (argument: the output folder)."""
-import csv
 import glob
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from plot_common import output_folder, plt, read_columns  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-out = sys.argv[1] if len(sys.argv) > 1 else "."
+out = output_folder()
 
 
 def read(name):
-    path = os.path.join(out, name)
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else None
+    return read_columns(os.path.join(out, name))
 
 
 # Figure 7.2 (or the single --case sneddon file).

@@ -88,29 +88,19 @@ TipAsymptote parse_tip(const std::string& t, TipAsymptote fallback) {
 
 int radial(const Options& o) {
   const bool k_case = o.case_name == "radial-k";
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = k_case ? 1e6 : 0.5;
-  Fluid fluid;
-  fluid.consistency = k_case ? 0.0 : 1.1e-3;
-  Injection inj;
-  inj.rates = {1e-3};
-  SimulationControls ctl;
-  ctl.step.front = o.front == "implicit"       ? FrontAdvance::implicit_front
-                   : o.front == "dissertation" ? FrontAdvance::dissertation
-                                               : FrontAdvance::explicit_front;
-  ctl.step.asymptote = parse_tip(o.tip, k_case ? TipAsymptote::toughness : TipAsymptote::viscosity);
+  benchmarks::Setup b = k_case ? benchmarks::radial_toughness() : benchmarks::radial_viscosity();
+  b.controls.step.front = o.front == "implicit"       ? FrontAdvance::implicit_front
+                          : o.front == "dissertation" ? FrontAdvance::dissertation
+                                                      : FrontAdvance::explicit_front;
+  b.controls.step.asymptote = parse_tip(o.tip, b.controls.step.asymptote);
   if (o.n % 2 == 0 || o.n < 11)
     throw examples::UsageError("option --n: " + std::to_string(o.n) + " must be odd and >= 11");
-  const Mesh mesh = Mesh::centred(o.n, o.n, 0.3, 0.3);
-  PlanarFracture sim(
-      solid, fluid, inj, ctl,
-      radial_start(mesh, solid, fluid, inj, k_case ? RadialVertex::toughness : RadialVertex::viscosity,
-                   k_case ? 0.15 : 0.1));
+  const Mesh mesh = benchmarks::radial_mesh(o.n);
+  PlanarFracture sim(b.solid, b.fluid, b.injection, b.controls, b.start(mesh));
   if (!o.restart.empty()) load_checkpoint(o.restart, sim);
-  const double Ep = solid.plane_strain_modulus(), Q = 1e-3, mup = fluid.scaled_consistency(),
-               Kp = solid.scaled_toughness();
+  const Solid& solid = b.solid;
+  const double Ep = solid.plane_strain_modulus(), Q = b.injection.rates.front(),
+               mup = b.fluid.scaled_consistency(), Kp = solid.scaled_toughness();
   auto radius_ref = [&](double t) {
     return k_case ? reference::k_vertex_radius(Ep, Q, Kp, t) : reference::m_vertex_radius(Ep, Q, mup, t);
   };

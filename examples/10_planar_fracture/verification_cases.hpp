@@ -70,28 +70,15 @@ inline void set_front(const GrowthOptions& o, SimulationControls& ctl) {
 /// Height-contained growth against PKN. Returns the worst |length error| over the output times
 /// with L / h >= 2.
 inline int run_pkn(const GrowthOptions& o) {
-  const double h = 6.0, Q0 = 1e-3, mu = 1.1e-3;
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;  // negligible (PyFrac radial-M value): K' s^(1/2) / E' ~ 1e-11 m^(1/2)
-  solid.stress = StressProfile{{-0.5 * h, 0.5 * h}, {7.5e6, 1e6, 7.5e6}};
-  Fluid fluid;
-  fluid.consistency = mu;
-  Injection inj;
-  inj.rates = {Q0};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::viscosity;
-  ctl.extend_length = true;
-  set_front(o, ctl);
+  const double h = 6.0;
+  benchmarks::Setup b = benchmarks::height_contained(h);
+  const double Q0 = b.injection.rates.front(), mu = b.fluid.consistency;
+  const Solid& solid = b.solid;
+  set_front(o, b.controls);
   const int nz = o.n > 0 ? o.n : 33;  // 19.4 cells across h, 6.7 cells of barrier on each side
   if (nz % 2 == 0 || nz < 11) throw proppant::InvalidParameter("example 10 pkn: --n must be odd and >= 11");
-  const double hz = (h / 10.0) * 17.0 / nz;  // the same 10.2 m tall mesh
-  const double half = 0.5 * hz * nz;
-  const Mesh mesh = Mesh::centred(nz, nz, half, half);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 2.0));
+  PlanarFracture sim(solid, b.fluid, b.injection, b.controls,
+                     b.start(benchmarks::height_contained_mesh(nz, h)));
   const double Ep = solid.plane_strain_modulus(), Qw = 0.5 * Q0;
   const double t_end = o.end_time > 0 ? o.end_time : 100.0;
   std::filesystem::create_directories(o.out);
@@ -135,29 +122,17 @@ inline int run_pkn(const GrowthOptions& o) {
 
 /// Leak-off dominated radial growth against the M~ radius.
 inline int run_radial_mt(const GrowthOptions& o) {
-  const double Q0 = 1e-3, CL = 5e-5;
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;  // negligible (PyFrac radial-M value): K' s^(1/2) / E' ~ 1e-11 m^(1/2)
-  solid.leak_off_coefficient = CL;
-  Fluid fluid;
-  fluid.consistency = 1.1e-3;
-  Injection inj;
-  inj.rates = {Q0};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::universal;
-  set_front(o, ctl);
+  benchmarks::Setup b = benchmarks::radial_viscosity(5e-5);
+  b.controls.step.asymptote = TipAsymptote::universal;
+  set_front(o, b.controls);
+  const Solid& solid = b.solid;
+  const double Q0 = b.injection.rates.front();
   const int n = o.n > 0 ? o.n : 41;
   if (n % 2 == 0 || n < 11)
     throw proppant::InvalidParameter("example 10 radial-mt: --n must be odd and >= 11");
-  const Mesh mesh = Mesh::centred(n, n, 0.3, 0.3);
-  const double Ep = solid.plane_strain_modulus(), mup = fluid.scaled_consistency(),
+  const double Ep = solid.plane_strain_modulus(), mup = b.fluid.scaled_consistency(),
                Cp = solid.scaled_leak_off();
-  const double R0 = 0.1;
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, R0));
+  PlanarFracture sim(solid, b.fluid, b.injection, b.controls, b.start(benchmarks::radial_mesh(n)));
   const double t_end = o.end_time > 0 ? o.end_time : 6000.0;
   std::filesystem::create_directories(o.out);
   double worst_mass = 0, last_err = 0, last_eff = 0;

@@ -5,6 +5,7 @@
 /// reconstruction, tip asymptotes (ILSA), power-law lubrication with Carter leak-off, the EHL
 /// solve, re-meshing, the time-stepping simulator and the reference solutions.
 
+#include "proppant/fracture/benchmarks.hpp"
 #include "proppant/fracture/ehl.hpp"
 #include "proppant/fracture/elasticity.hpp"
 #include "proppant/fracture/front.hpp"

@@ -8,48 +8,23 @@
 
 #include <cmath>
 
-#include "proppant/fracture/initial_state.hpp"
-#include "proppant/fracture/simulator.hpp"
+#include "proppant/fracture/benchmarks.hpp"
 
 using namespace proppant;
 using namespace proppant::fracture;
 
-namespace {
-Solid pyfrac_rock(double leak_off) {
-  Solid s;
-  s.youngs_modulus = 3.3e10;
-  s.poisson_ratio = 0.4;
-  s.toughness = 0.5;
-  s.leak_off_coefficient = leak_off;
-  return s;
-}
-Fluid pyfrac_fluid() {
-  Fluid f;
-  f.consistency = 1.1e-3;
-  return f;
-}
-}  // namespace
-
 TEST_CASE("Radial M benchmark: the radius error converges with the mesh (21, 31, 41 cells per side)",
           "[fracture][radial][convergence]") {
-  const Solid solid = pyfrac_rock(0.0);
-  const Fluid fluid = pyfrac_fluid();
-  Injection inj;
-  inj.rates = {1e-3};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::viscosity;
+  const benchmarks::Setup b = benchmarks::radial_viscosity();
   std::vector<double> err;
   const std::vector<int> ns{21, 31, 41};
   for (int n : ns) {
-    const Mesh mesh = Mesh::centred(n, n, 0.3, 0.3);
-    PlanarFracture sim(solid, fluid, inj, ctl,
-                       radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 0.1));
+    PlanarFracture sim(b.solid, b.fluid, b.injection, b.controls, b.start(benchmarks::radial_mesh(n)));
     sim.advance_to(2.0);  // the output times of example 10 (the landing changes the steps)
     sim.advance_to(200.0);
     const double R = mean_front_radius(sim.state(), 0, 0);
-    err.push_back(std::abs(R / reference::m_vertex_radius(solid.plane_strain_modulus(), 1e-3,
-                                                          fluid.scaled_consistency(), 200.0) -
+    err.push_back(std::abs(R / reference::m_vertex_radius(b.solid.plane_strain_modulus(), 1e-3,
+                                                          b.fluid.scaled_consistency(), 200.0) -
                            1));
   }
   const double order = std::log(err[0] / err[2]) / std::log(41.0 / 21.0);
@@ -68,16 +43,10 @@ TEST_CASE(
   // PyFrac's radial M set-up with C_L = 5e-5 m/s^0.5: t_mm~ = (mu'^4 Q^6/(E'^4 C'^18))^(1/7) = 3.9 s;
   // by t = 1000 s the efficiency is ~3 %. The M~ law neglects the stored volume, so the radius is
   // expected slightly below it (by about half the efficiency); 5 % is PyFrac's radius tolerance.
-  const Solid solid = pyfrac_rock(5e-5);
-  const Fluid fluid = pyfrac_fluid();
-  Injection inj;
-  inj.rates = {1e-3};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::universal;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 0.1));
+  benchmarks::Setup b = benchmarks::radial_viscosity(5e-5);
+  b.controls.step.asymptote = TipAsymptote::universal;
+  const Solid& solid = b.solid;
+  PlanarFracture sim(solid, b.fluid, b.injection, b.controls, b.start(benchmarks::radial_mesh()));
   double worst_mass = 0;
   // The output times of example 10 --case radial-mt. (With outputs at 100 and 1000 s only, the step
   // from t = 179.9 s fails all 8 attempts with GMRES stalling: a known robustness limit, recorded

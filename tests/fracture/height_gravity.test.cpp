@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "proppant/fracture/initial_state.hpp"
+#include "proppant/fracture/benchmarks.hpp"
 #include "proppant/fracture/proppant/transport_models.hpp"
 #include "proppant/fracture/proppant_coupling.hpp"
 #include "proppant/fracture/reference/pkn.hpp"
@@ -36,25 +36,14 @@ double half_length(const FractureState& s) {
 // 0.41 m cells (25 across) the length is -6.1 % at 50 s, on 0.6 m cells -14.6 %.
 TEST_CASE("Height-contained growth between stress barriers follows Nordgren's PKN solution",
           "[fracture][pkn]") {
-  const double h = 6.0, Q0 = 1e-3, mu = 1.1e-3;
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;
-  solid.stress = StressProfile{{-0.5 * h, 0.5 * h}, {7.5e6, 1e6, 7.5e6}};
-  Fluid fluid;
-  fluid.consistency = mu;
-  Injection inj;
-  inj.rates = {Q0};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::viscosity;
-  ctl.extend_length = true;
+  const double h = 6.0;
+  const benchmarks::Setup b = benchmarks::height_contained(h);
+  const double Q0 = b.injection.rates.front(), mu = b.fluid.consistency;
+  const Solid& solid = b.solid;
   const int nz = 33;
-  const double hz = (h / 10.0) * 17.0 / nz, half = 0.5 * hz * nz;
-  PlanarFracture sim(
-      solid, fluid, inj, ctl,
-      radial_start(Mesh::centred(nz, nz, half, half), solid, fluid, inj, RadialVertex::viscosity, 2.0));
+  const Mesh mesh = benchmarks::height_contained_mesh(nz, h);
+  const double hz = mesh.hz();
+  PlanarFracture sim(solid, b.fluid, b.injection, b.controls, b.start(mesh));
   double worst_mass = 0;
   sim.advance_to(50.0, [&](const PlanarFracture& f) {
     worst_mass = std::max(worst_mass, std::abs(f.state().mass_balance_error()));
@@ -85,23 +74,17 @@ TEST_CASE("Height-contained growth between stress barriers follows Nordgren's PK
 // off by 33 %, with gravity counted twice by 100 %.
 TEST_CASE("Slurry density (5.8) drives a hydrostatic pressure gradient rho_s g in a fracture at rest",
           "[fracture][proppant][density]") {
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 1e6;
-  Fluid fluid;
-  fluid.consistency = 1.1e-3;
-  fluid.density = 1000;
-  Injection inj;
-  inj.times = {0.0, 0.5};
-  inj.rates = {1e-4, 0.0};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::universal;
-  ctl.gravity = 9.81;
-  const Mesh mesh = Mesh::centred(31, 31, 0.3, 0.3);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::toughness, 0.1));
+  // The radial K benchmark's rock, with a viscous slurry carrier and a short injection.
+  benchmarks::Setup b = benchmarks::radial_toughness();
+  b.fluid.consistency = 1.1e-3;
+  b.fluid.density = 1000;
+  b.injection.times = {0.0, 0.5};
+  b.injection.rates = {1e-4, 0.0};
+  b.controls.step.asymptote = TipAsymptote::universal;
+  b.controls.gravity = 9.81;
+  b.start_radius = 0.1;
+  const Mesh mesh = benchmarks::radial_mesh(31);
+  PlanarFracture sim(b.solid, b.fluid, b.injection, b.controls, b.start(mesh));
   TransportParams tp;
   tp.particle.particle_diameter = 1e-6;  // no bridging
   tp.particle.particle_density = 2650;

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "proppant/fracture/initial_state.hpp"
+#include "proppant/fracture/benchmarks.hpp"
 #include "proppant/fracture/proppant/transport_models.hpp"
 #include "proppant/fracture/proppant_coupling.hpp"
 
@@ -15,21 +15,10 @@ using namespace proppant::fracture;
 
 TEST_CASE("Coupled fracture and proppant: proppant conserved to rounding through steps and re-meshings",
           "[fracture][proppant][coupling]") {
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;
-  solid.leak_off_coefficient = 1e-5;
-  Fluid fluid;
-  fluid.consistency = 1.1e-3;
-  Injection inj;
-  inj.rates = {1e-3};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::universal;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 0.1));
+  benchmarks::Setup b = benchmarks::radial_viscosity(1e-5);
+  b.controls.step.asymptote = TipAsymptote::universal;
+  const Mesh mesh = benchmarks::radial_mesh();
+  PlanarFracture sim(b.solid, b.fluid, b.injection, b.controls, b.start(mesh));
   TransportParams tp;
   tp.particle.particle_diameter = 1e-5;  // the widths here are ~0.1 mm: a fine particle passes
   LiuSlipTransport<> transport(transport_grid(mesh), tp);
@@ -69,23 +58,16 @@ TEST_CASE("Coupled fracture and proppant: proppant conserved to rounding through
 // mu_r^(2/9) = 28 % larger than the references used.
 TEST_CASE("Slurry feedback: a uniform suspension grows as a fluid of the effective (Keck) viscosity",
           "[fracture][proppant][coupling][slurry]") {
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;
-  Fluid fluid;
-  fluid.consistency = 1.1e-3;
+  const benchmarks::Setup b = benchmarks::radial_viscosity();
+  const Solid& solid = b.solid;
+  const Fluid& fluid = b.fluid;
   const double c0 = 0.3;
   const double mu_r = std::pow(1.0 + 1.25 * c0 / (1.0 - c0 / 0.6), 2);  // Keck, c_s = c_max = 0.6
   Fluid effective = fluid;
   effective.consistency = mu_r * fluid.consistency;
-  Injection inj;
-  inj.rates = {1e-3};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::viscosity;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  PlanarFracture sim(solid, fluid, inj, ctl,
+  const Injection& inj = b.injection;
+  const Mesh mesh = benchmarks::radial_mesh();
+  PlanarFracture sim(solid, fluid, inj, b.controls,
                      radial_start(mesh, solid, effective, inj, RadialVertex::viscosity, 0.1));
   TransportParams tp;
   tp.particle.particle_diameter = 1e-9;  // no bridging even in the thinnest new tip cells
@@ -163,22 +145,12 @@ TEST_CASE("Slurry feedback: edge conductivity and the pack cap", "[fracture][pro
 // balances still exact.
 TEST_CASE("Closure after shut-in: the fracture closes on its proppant pack",
           "[fracture][proppant][closure]") {
-  Solid solid;
-  solid.youngs_modulus = 3.3e10;
-  solid.poisson_ratio = 0.4;
-  solid.toughness = 0.5;
-  solid.leak_off_coefficient = 2e-5;
-  Fluid fluid;
-  fluid.consistency = 1.1e-3;
-  Injection inj;
-  inj.times = {0.0, 1.0};
-  inj.rates = {1e-3, 0.0};
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::explicit_front;
-  ctl.step.asymptote = TipAsymptote::universal;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  PlanarFracture sim(solid, fluid, inj, ctl,
-                     radial_start(mesh, solid, fluid, inj, RadialVertex::viscosity, 0.1));
+  benchmarks::Setup b = benchmarks::radial_viscosity(2e-5);
+  b.injection.times = {0.0, 1.0};
+  b.injection.rates = {1e-3, 0.0};
+  b.controls.step.asymptote = TipAsymptote::universal;
+  const Mesh mesh = benchmarks::radial_mesh();
+  PlanarFracture sim(b.solid, b.fluid, b.injection, b.controls, b.start(mesh));
   TransportParams tp;
   tp.particle.particle_diameter = 1e-6;  // no bridging at these widths
   ProppantTransport<NoSettling, NoSlip, DonorCell> transport(transport_grid(mesh), tp);
@@ -221,7 +193,7 @@ TEST_CASE("Closure after shut-in: the fracture closes on its proppant pack",
   for (Index k : s.footprint.channel) {
     if (!(m[k] > 0)) continue;
     ++n_prop;
-    const double held = std::max(m[k] / cmax, ctl.step.contact_width);
+    const double held = std::max(m[k] / cmax, b.controls.step.contact_width);
     worst_full = std::max(worst_full, std::abs(s.w[k] / held - 1));
     free_fluid += (s.w[k] - held) * a;
   }

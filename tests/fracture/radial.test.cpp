@@ -9,28 +9,12 @@
 
 #include <cmath>
 
-#include "proppant/fracture/initial_state.hpp"
-#include "proppant/fracture/simulator.hpp"
+#include "proppant/fracture/benchmarks.hpp"
 
 using namespace proppant;
 using namespace proppant::fracture;
 
 namespace {
-struct Case {
-  Solid solid;
-  Fluid fluid;
-  Injection injection;
-};
-Case benchmark(bool toughness) {
-  Case c;
-  c.solid.youngs_modulus = 3.3e10;
-  c.solid.poisson_ratio = 0.4;
-  c.solid.toughness = toughness ? 1e6 : 0.5;
-  c.fluid.consistency = toughness ? 0.0 : 1.1e-3;
-  c.injection.rates = {1e-3};
-  return c;
-}
-
 struct Checked {
   double radius_error = 0, width_error = 0, worst_mass = 0;
   int remeshings = 0, steps = 0;
@@ -39,15 +23,10 @@ struct Checked {
 // Run to each output time; record the worst mass-balance error over every accepted step.
 std::vector<Checked> run(bool toughness, FrontAdvance front, TipAsymptote tip,
                          const std::vector<double>& outputs) {
-  const Case c = benchmark(toughness);
-  SimulationControls ctl;
-  ctl.step.front = front;
-  ctl.step.asymptote = tip;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  PlanarFracture sim(
-      c.solid, c.fluid, c.injection, ctl,
-      radial_start(mesh, c.solid, c.fluid, c.injection,
-                   toughness ? RadialVertex::toughness : RadialVertex::viscosity, toughness ? 0.15 : 0.1));
+  benchmarks::Setup c = toughness ? benchmarks::radial_toughness() : benchmarks::radial_viscosity();
+  c.controls.step.front = front;
+  c.controls.step.asymptote = tip;
+  PlanarFracture sim(c.solid, c.fluid, c.injection, c.controls, c.start(benchmarks::radial_mesh()));
   const double Ep = c.solid.plane_strain_modulus(), Q = 1e-3, mup = c.fluid.scaled_consistency(),
                Kp = c.solid.scaled_toughness();
   std::vector<Checked> out;
@@ -121,14 +100,11 @@ TEST_CASE("Radial K vertex, dissertation front (5.5)-(5.6): radius within 5 %, c
   CHECK(std::abs(r[0].radius_error) < 0.05);
   CHECK(std::abs(r[0].width_error) < 0.08);
   CHECK(r[0].worst_mass < 1e-10);
-  Case c = benchmark(true);
+  const benchmarks::Setup k = benchmarks::radial_toughness();
+  benchmarks::Setup c = k;
   c.solid.toughness = 0.0;
-  SimulationControls ctl;
-  ctl.step.front = FrontAdvance::dissertation;
-  const Mesh mesh = Mesh::centred(41, 41, 0.3, 0.3);
-  const Case k = benchmark(true);
+  c.controls.step.front = FrontAdvance::dissertation;
   CHECK_THROWS_AS(
-      PlanarFracture(c.solid, c.fluid, c.injection, ctl,
-                     radial_start(mesh, k.solid, k.fluid, k.injection, RadialVertex::toughness, 0.15)),
+      PlanarFracture(c.solid, c.fluid, c.injection, c.controls, k.start(benchmarks::radial_mesh())),
       InvalidParameter);
 }

@@ -40,16 +40,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
-HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-"""
 
 D = 4e-4
 RHO = 1000.0
@@ -60,6 +51,8 @@ RE_S = 1000.0
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from peer_timing import run_timed  # noqa: E402  (bench/peers/peer_timing.py)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foam_io import write_case_files, write_foam_file  # noqa: E402  (foam_io.py)
 
 class Geometry:
     """The branched slot of geometry/branched_slot.hpp with Table 6.1's defaults."""
@@ -166,9 +159,7 @@ nu [0 2 -1 0 0 0 0] {MU / RHO!r};
 simulationType laminar;
 """),
     }
-    for rel, (cls, obj, body) in files.items():
-        with open(os.path.join(case, rel), "w") as f:
-            f.write(HEADER.format(cls=cls, obj=obj) + body)
+    write_case_files(case, files)
 
 
 def foam_list(text, key_pos, parse):
@@ -247,10 +238,8 @@ boundaryField
     back { type cyclic; }
 }
 """
-    with open(os.path.join(case, "0", "U"), "w") as f:
-        f.write(HEADER.format(cls="volVectorField", obj="U") + u_text)
-    with open(os.path.join(case, "0", "p"), "w") as f:
-        f.write(HEADER.format(cls="volScalarField", obj="p") + p_text)
+    write_foam_file(os.path.join(case, "0", "U"), "volVectorField", "U", u_text)
+    write_foam_file(os.path.join(case, "0", "p"), "volScalarField", "p", p_text)
     return centres
 
 

@@ -32,20 +32,11 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 DATA = os.path.join(ROOT, "tests", "cfd", "data")
 
-HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-"""
 
 
 def read_ghia(name, col):
@@ -108,6 +99,8 @@ PRESSURE_SOLVERS = {
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from peer_timing import run_timed  # noqa: E402  (bench/peers/peer_timing.py)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foam_io import read_internal_field, write_case_files  # noqa: E402  (foam_io.py)
 
 def write_case(case, n, re, t_end, courant, pressure_solver="GAMG"):
     os.makedirs(os.path.join(case, "system"))
@@ -177,25 +170,7 @@ boundaryField
 }
 """),
     }
-    for rel, (cls, obj, body) in files.items():
-        with open(os.path.join(case, rel), "w") as f:
-            f.write(HEADER.format(cls=cls, obj=obj) + body)
-
-
-def read_openfoam_u(path, n):
-    with open(path) as f:
-        text = f.read()
-    start = text.index("internalField")
-    start = text.index("(", text.index("\n", start) + 1)
-    vals = []
-    pos = start + 1
-    for _ in range(n * n):
-        a = text.index("(", pos)
-        b = text.index(")", a)
-        x, y, _z = (float(t) for t in text[a + 1:b].split())
-        vals.append((x, y))
-        pos = b + 1
-    return vals  # cell order: x fastest, then y (blockMesh)
+    write_case_files(case, files)
 
 
 def openfoam_lines(vals, n):
@@ -265,7 +240,7 @@ def main():
                 w_of += w
                 c_of += c
             tdir = "%g" % args.t_end
-            vals = read_openfoam_u(os.path.join(case, tdir, "U"), n)
+            vals = [u[:2] for u in read_internal_field(os.path.join(case, tdir, "U"), n * n)]  # x fastest, then y
             ou, ov = openfoam_lines(vals, n)
             eu_of, ev_of = ghia_error(ou, ov, args.re)
             e_of = max(eu_of, ev_of)

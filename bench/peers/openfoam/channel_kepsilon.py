@@ -27,28 +27,17 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import time
 
-HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-"""
-
-
-def write(path, cls, obj, body):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        f.write(HEADER.format(cls=cls, obj=obj) + body)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foam_io import read_internal_field, write_foam_file  # noqa: E402  (foam_io.py)
 
 
 def case_files(case, re_tau, ub, n, e_wall, model="kEpsilon"):
     nu = 1.0 / re_tau
-    write(os.path.join(case, "system", "blockMeshDict"), "dictionary", "blockMeshDict", f"""
+    write_foam_file(os.path.join(case, "system", "blockMeshDict"), "dictionary", "blockMeshDict", f"""
 convertToMeters 1;
 vertices ( (0 0 0) (1 0 0) (1 2 0) (0 2 0) (0 0 1) (1 0 1) (1 2 1) (0 2 1) );
 blocks ( hex (0 1 2 3 4 5 6 7) (1 {n} 1) simpleGrading (1 1 1) );
@@ -61,13 +50,13 @@ boundary
     frontAndBack {{ type empty; faces ((0 3 2 1) (4 5 6 7)); }}
 );
 """)
-    write(os.path.join(case, "system", "controlDict"), "dictionary", "controlDict", """
+    write_foam_file(os.path.join(case, "system", "controlDict"), "dictionary", "controlDict", """
 application simpleFoam;
 startFrom startTime; startTime 0; stopAt endTime; endTime 20000; deltaT 1;
 writeControl timeStep; writeInterval 20000; purgeWrite 0; writeFormat ascii; writePrecision 10;
 writeCompression off; timeFormat general; timePrecision 6; runTimeModifiable false;
 """)
-    write(os.path.join(case, "system", "fvSchemes"), "dictionary", "fvSchemes", """
+    write_foam_file(os.path.join(case, "system", "fvSchemes"), "dictionary", "fvSchemes", """
 ddtSchemes { default steadyState; }
 gradSchemes { default Gauss linear; }
 divSchemes
@@ -83,7 +72,7 @@ interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 wallDist { method meshWave; }
 """)
-    write(os.path.join(case, "system", "fvSolution"), "dictionary", "fvSolution", """
+    write_foam_file(os.path.join(case, "system", "fvSolution"), "dictionary", "fvSolution", """
 solvers
 {
     p { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0.01; }
@@ -97,7 +86,7 @@ SIMPLE
 }
 relaxationFactors { equations { U 0.9; ".*" 0.8; } }
 """)
-    write(os.path.join(case, "constant", "fvOptions"), "dictionary", "fvOptions", f"""
+    write_foam_file(os.path.join(case, "constant", "fvOptions"), "dictionary", "fvOptions", f"""
 momentumSource
 {{
     type meanVelocityForce;
@@ -107,9 +96,9 @@ momentumSource
     relaxation 1.0;
 }}
 """)
-    write(os.path.join(case, "constant", "transportProperties"), "dictionary", "transportProperties",
+    write_foam_file(os.path.join(case, "constant", "transportProperties"), "dictionary", "transportProperties",
           f"transportModel Newtonian;\nnu {nu!r};\n")
-    write(os.path.join(case, "constant", "turbulenceProperties"), "dictionary", "turbulenceProperties",
+    write_foam_file(os.path.join(case, "constant", "turbulenceProperties"), "dictionary", "turbulenceProperties",
           "simulationType RAS;\nRAS { RASModel %s; turbulence on; printCoeffs on; }\n" % model)
     k0 = 1.0 / math.sqrt(0.09)
     eps0 = 0.09 ** 0.75 * k0 ** 1.5 / 0.2
@@ -144,21 +133,7 @@ boundaryField
     frontAndBack {{ type empty; }}
 }}
 """
-        write(os.path.join(case, "0", name), cls, name, body)
-
-
-def read_internal(path):
-    txt = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\)\s*;", txt, re.S)
-    if not m:
-        raise RuntimeError("no nonuniform internalField in " + path)
-    kind, count, body = m.group(1), int(m.group(2)), m.group(3)
-    if kind == "vector":
-        vals = [tuple(float(x) for x in v.split()) for v in re.findall(r"\(([^()]*)\)", body)]
-    else:
-        vals = [float(x) for x in body.split()]
-    assert len(vals) == count
-    return vals
+        write_foam_file(os.path.join(case, "0", name), cls, name, body)
 
 
 def main():
@@ -190,7 +165,7 @@ def main():
         raise RuntimeError("no pressure gradient in " + os.path.join(case, "log"))
     g = float(grads[-1])
     u_tau = math.sqrt(g * 1.0)
-    u = read_internal(os.path.join(case, last, "U"))
+    u = read_internal_field(os.path.join(case, last, "U"))
     hy = 2.0 / a.n
     print("# OpenFOAM simpleFoam %s, %d cells across, E = %.4f, iterations %s" % (a.model, a.n, e_wall, last))
     print("y_plus,u_plus")

@@ -38,16 +38,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
-HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    object      {obj};
-}}
-"""
 
 PRESSURE_SOLVERS = {
     "GAMG": "solver GAMG; smoother GaussSeidel; tolerance 1e-06; relTol 0.05;",
@@ -66,6 +57,8 @@ def exact_u(y, t, height, nu, g, terms=2001):
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from peer_timing import run_timed  # noqa: E402  (bench/peers/peer_timing.py)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foam_io import read_internal_field, write_case_files  # noqa: E402  (foam_io.py)
 
 def write_case(case, cells, lengths, nu, g, dt, t_end, ddt, pressure_solver):
     for d in ("system", "constant", "0"):
@@ -154,25 +147,7 @@ boundaryField
 }
 """),
     }
-    for rel, (cls, obj, body) in files.items():
-        with open(os.path.join(case, rel), "w") as f:
-            f.write(HEADER.format(cls=cls, obj=obj) + body)
-
-
-def read_openfoam_u(path, ncells):
-    """Cell values of U (x fastest, then y, then z: blockMesh order)."""
-    with open(path) as f:
-        text = f.read()
-    start = text.index("internalField")
-    start = text.index("(", text.index("\n", start) + 1)
-    vals = []
-    pos = start + 1
-    for _ in range(ncells):
-        a = text.index("(", pos)
-        b = text.index(")", a)
-        vals.append(tuple(float(t) for t in text[a + 1:b].split()))
-        pos = b + 1
-    return vals
+    write_case_files(case, files)
 
 
 def main():
@@ -241,7 +216,7 @@ def main():
     tdir = max(tdirs, key=lambda d: float(d) if d.replace(".", "").replace("e-", "").isdigit() else -1)
     if abs(float(tdir) - args.t_end) > 1e-6 * args.t_end:
         sys.exit(f"OpenFOAM did not reach t_end (last time folder {tdir})")
-    vals = read_openfoam_u(os.path.join(case, tdir, "U"), nx * ny * nz)
+    vals = read_internal_field(os.path.join(case, tdir, "U"), nx * ny * nz)
     e_of = 0.0
     for q, v in enumerate(vals):
         j = (q // nx) % ny

@@ -91,13 +91,9 @@ inline void remarch(const Mesh& m, std::vector<double>& phi) {
   march_inward(m, phi, seeds, in);
 }
 
-}  // namespace detail
-
-/// The state on the doubled mesh (see the file comment).
-inline FractureState remesh(const FractureState& s) {
-  const Mesh& fine = s.mesh;
-  const Mesh coarse = fine.coarsened(2.0);
-  FractureState c(coarse);
+/// The scalar history a new mesh inherits from the old one (time, volumes, last step, counters),
+/// with the remeshing counted.
+inline void carry_bookkeeping(const FractureState& s, FractureState& c) {
   c.time = s.time;
   c.injected_volume = s.injected_volume;
   c.leaked_volume = s.leaked_volume;
@@ -106,6 +102,16 @@ inline FractureState remesh(const FractureState& s) {
   c.last_leak_volume = s.last_leak_volume;
   c.steps = s.steps;
   c.remeshings = s.remeshings + 1;
+}
+
+}  // namespace detail
+
+/// The state on the doubled mesh (see the file comment).
+inline FractureState remesh(const FractureState& s) {
+  const Mesh& fine = s.mesh;
+  const Mesh coarse = fine.coarsened(2.0);
+  FractureState c(coarse);
+  detail::carry_bookkeeping(s, c);
   // Level sets and footprint.
   c.phi = detail::sample(fine, coarse, detail::full_level_set(s, s.phi));
   detail::remarch(coarse, c.phi);
@@ -197,14 +203,7 @@ inline FractureState extend_length(const FractureState& s) {
   std::sort(f.ribbon.begin(), f.ribbon.end());
   for (Index q : s.closed) c.closed.push_back(map(q));
   c.tip_velocity = s.tip_velocity;
-  c.time = s.time;
-  c.injected_volume = s.injected_volume;
-  c.leaked_volume = s.leaked_volume;
-  c.last_dt = s.last_dt;
-  c.last_volume_change = s.last_volume_change;
-  c.last_leak_volume = s.last_leak_volume;
-  c.steps = s.steps;
-  c.remeshings = s.remeshings + 1;
+  detail::carry_bookkeeping(s, c);
   return c;
 }
 

@@ -55,6 +55,14 @@ enum class CoulombLimit {
   lammps_criterion
 };
 
+/// The runtime parameters of the Hertzian laws (HertzMindlin, HertzMindlinDeresiewicz).
+struct HertzParams {
+  /// Whether the damped normal force may become tensile at the end of contact.
+  NormalForce normal_force = NormalForce::allow_tensile;
+  /// How friction limits the tangential force (LIGGGHTS' cap on the spring by default).
+  CoulombLimit coulomb_limit = CoulombLimit::liggghts;
+};
+
 /// A contact law: a named policy with a Params aggregate whose const force() advances the
 /// contact's tangential history by one step of length dt and returns the force on body i.
 /// The engine calls it with dt = 0 in its set-up evaluation (Simulation::initialise): forces

@@ -35,12 +35,7 @@
 namespace proppant::dem {
 
 struct HertzMindlin {
-  struct Params {
-    /// Whether the damped normal force may become tensile at the end of contact.
-    NormalForce normal_force = NormalForce::allow_tensile;
-    /// How friction limits the tangential force (LIGGGHTS' cap on the spring by default).
-    CoulombLimit coulomb_limit = CoulombLimit::liggghts;
-  };
+  using Params = HertzParams;
 
   HertzMindlin() = default;
   explicit HertzMindlin(Params p) : params_(p) {}
