@@ -4,3 +4,4 @@ proppant_add_usage_test(08_settling_column 2 "option --column: 'half' is not val
                         --column half)
 proppant_add_usage_test(08_settling_column 2 "option --d-over-w" --d-over-w 1.0)
 proppant_add_usage_test(08_settling_column 2 "option --figure: '4.1' is not valid" --figure 4.1)
+proppant_add_usage_test(08_settling_column 2 "option --lubrication-min-gap" --lubrication-min-gap 0.6)

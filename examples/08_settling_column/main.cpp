@@ -7,9 +7,9 @@
 // (--column closed). Water-like fluid (rho_f 1000 kg/m^3, mu from --mu), particles d 0.4 mm,
 // rho_p 2650 kg/m^3 (4.3.1), E 5 MPa, nu 0.45 (--youngs-modulus, --poisson-ratio: the
 // dissertation's quartz is 99 GPa, 0.06; the DEM step follows E). Fluid at rest initially.
-// Coupling: DirectForcing, with the solver's lubrication correction; its clamp h_min is the
-// explicit-stability value c(h_min) dt_max / m <= 1 (settling_case.hpp; --lubrication-min-gap F
-// sets h_min / a by hand, 1e-3 the solver's default). --trace FILE (one run) writes per step the
+// Coupling: DirectForcing, with the solver's lubrication correction (held over the DEM sub-steps
+// as the exactly integrated damper, stable at any c dt / m) and its clamp h_min = 1e-3 a
+// (--lubrication-min-gap F sets h_min / a by hand). --trace FILE (one run) writes per step the
 // Courant number, the largest face velocity and its face, the fastest particle, the smallest
 // gaps and c dt / m of the held lubrication force.
 //
@@ -304,8 +304,7 @@ int run(int argc, char** argv) {
             "particle Young's modulus [Pa] (the DEM step follows: 0.16 Rayleigh times)", 1e5, 1e12)
       .real("--poisson-ratio", k.poisson_ratio, "particle Poisson ratio [-]", 0.0, 0.49)
       .real("--lubrication-min-gap", k.lubrication_min_gap,
-            "lubrication clamp h_min / a (0: the explicit-stability rule; the solver's default 1e-3)", 0.0,
-            0.5)
+            "lubrication clamp h_min / a (0: the solver's default 1e-3)", 0.0, 0.5)
       .text("--trace", k.trace, "one run: per-step diagnostics CSV (Courant, fastest particle, gaps)")
       .integer("--seed", k.seed, "seed of the random seeding", 0, 1000000)
       .real("--t-end", k.t_end, "simulated time [s]", 0.0, 10.0)

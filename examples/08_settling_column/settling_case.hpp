@@ -44,25 +44,9 @@ struct Case {
   int seed = 1;                      ///< seeding seed
   double youngs_modulus = 5e6;       ///< particle E [Pa] (soft sand; the dissertation's quartz: 99 GPa)
   double poisson_ratio = 0.45;       ///< particle Poisson ratio [-] (quartz in the dissertation: 0.06)
-  double lubrication_min_gap = 0.0;  ///< lubrication clamp h_min / a; 0: the explicit-stability rule
+  double lubrication_min_gap = 0.0;  ///< lubrication clamp h_min / a; 0: the solver's default (1e-3)
   std::string trace;                 ///< per-step diagnostics CSV (not part of the case key)
 };
-
-/// The lubrication clamp h_min / a that keeps the held (explicit) lubrication force stable.
-/// The force F = c (v_rel . e) e is computed once per fluid step and held over its N DEM
-/// sub-steps; held as the plain damper it acts as explicit Euler: u -> (1 - c dt / m) u. (The
-/// solver now holds the exactly integrated damper instead, Lubrication::held_*_force, stable at
-/// any c dt / m; the clamp is kept because the chapter 4 runs in docs/studies.md used it.)
-/// For c dt / m > 1 it reverses u, for > 2 it amplifies it (docs/studies.md, chapter 4: the
-/// runs that stopped with the Courant alarm). The sphere-wall coefficient 6 pi mu a^2 (1/h - 1/h_c)
-/// with the sphere's mass m is the larger one (a pair of equal spheres: a quarter of it over
-/// m / 2), so c(h_min) dt_max / m <= 1 for every pair and wall:
-/// 1 / h_min = m / (6 pi mu a^2 dt_max) + 1 / h_c; never below the solver's default 1e-3 a.
-inline double stable_lubrication_min_gap(double a, double rho_p, double mu, double dt_max, double cutoff) {
-  const double m = rho_p * 4.0 / 3.0 * pi * a * a * a;
-  const double h_min = 1.0 / (m / (6.0 * pi * mu * a * a * dt_max) + 1.0 / cutoff);
-  return std::max(1e-3, h_min / a);
-}
 
 /// What a run measured (velocities in m/s, positive downwards).
 struct Result {
@@ -158,8 +142,12 @@ inline std::string case_key(const Case& k) {
   s += k.inner_walls ? "_inner" : "_periodic";
   if (k.youngs_modulus != Case{}.youngs_modulus || k.poisson_ratio != Case{}.poisson_ratio)
     s += "_E" + num(k.youngs_modulus) + "_nu" + num(k.poisson_ratio);  // the default keeps older keys
-  // The lubrication clamp: results cached before the stability rule (clamp 1e-3 a) do not match.
-  s += k.lubrication_min_gap > 0.0 ? "_lubmin" + num(k.lubrication_min_gap) : "_lubstable";
+  // The lubrication clamp, and "held": the solver's exactly integrated held force (results cached
+  // with the explicit held force, keys "_lubstable" / "_lubmin<F>", do not match).
+  s += "_lubmin" +
+       num(k.lubrication_min_gap > 0.0 ? k.lubrication_min_gap
+                                       : Solver::Params{}.lubrication.min_gap_fraction) +
+       "_held";
   return s;
 }
 
@@ -200,10 +188,10 @@ inline Result run_case(const Case& o, const std::filesystem::path& transient = {
   p.flow.max_time_step = std::min(0.25 * h / res.u_bird, 0.1 * tau_p);
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
   p.dem.gravity = col.gravity();
-  p.lubrication.min_gap_fraction = o.lubrication_min_gap > 0.0
-                                       ? o.lubrication_min_gap
-                                       : stable_lubrication_min_gap(r, o.rho_p, o.mu, p.flow.max_time_step,
-                                                                    p.lubrication.cutoff_cells * h);
+  // The solver holds the exactly integrated lubrication damper over the DEM sub-steps
+  // (Lubrication::held_*_force: stable at any c dt / m), so its default clamp h_min = 1e-3 a
+  // needs no stability rule here (docs/studies.md, chapter 4, "Found on the way").
+  if (o.lubrication_min_gap > 0.0) p.lubrication.min_gap_fraction = o.lubrication_min_gap;
   Solver s(col, rheology::Newtonian({o.mu}), {m}, p);
 
   auto sp = col.seeding();
