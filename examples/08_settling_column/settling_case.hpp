@@ -200,10 +200,11 @@ inline Result run_case(const Case& o, const std::filesystem::path& transient = {
   p.flow.max_time_step = std::min(0.25 * h / res.u_bird, 0.1 * tau_p);
   p.dem.time_step = 0.8 * 0.2 * dem::rayleigh_time(r, m.density, m.shear_modulus(), m.poisson_ratio);
   p.dem.gravity = col.gravity();
-  p.lubrication.min_gap_fraction = o.lubrication_min_gap > 0.0
-                                       ? o.lubrication_min_gap
-                                       : stable_lubrication_min_gap(r, o.rho_p, o.mu, p.flow.max_time_step,
-                                                                    p.lubrication.cutoff_cells * h);
+  p.lubrication.min_gap_fraction =
+      o.lubrication_min_gap > 0.0
+          ? o.lubrication_min_gap
+          : stable_lubrication_min_gap(r, o.rho_p, o.mu, p.flow.max_time_step,
+                                       coupling::Lubrication(p.lubrication, h).cutoff_gap(r));
   Solver s(col, rheology::Newtonian({o.mu}), {m}, p);
 
   auto sp = col.seeding();

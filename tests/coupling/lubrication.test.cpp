@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "proppant/coupling/lubrication.hpp"
+#include "proppant/coupling.hpp"
 
 using namespace proppant;
 using namespace proppant::coupling;
@@ -108,7 +108,13 @@ TEST_CASE("Sphere-wall lubrication opposes the approach and follows a moving wal
 }
 
 TEST_CASE("Lubrication parameters are validated", "[coupling][lubrication][errors]") {
-  CHECK_THROWS_WITH(Lubrication({true, -1.0}, 1e-4), "Lubrication: cutoff_cells = -1 is outside (0, inf)");
+  CHECK_THROWS_WITH(Lubrication({true, -1.0}, 1e-4), "Lubrication: cutoff_cells = -1 is outside [0, inf)");
+  CHECK_THROWS_WITH(Lubrication({true, 0.0}, 1e-4),
+                    "Lubrication: cutoff_cells = 0 is outside (0, inf) when cutoff_radii = 0");
+  CHECK_THROWS_WITH(Lubrication({true, 2.0, 1e-3, -0.1}, 1e-4),
+                    "Lubrication: cutoff_radii = -0.1 is outside [0, inf)");
+  CHECK_THROWS_WITH(Lubrication({true, 2.0, 1e-3, 0.0, -1.0}, 1e-4),
+                    "Lubrication: resolved_offset_cells = -1 is outside [0, inf)");
   CHECK_THROWS_WITH(Lubrication({true, 2.0, 0.0}, 1e-4),
                     "Lubrication: min_gap_fraction = 0 is outside (0, 1)");
   CHECK_THROWS_WITH(Lubrication({}, 0.0), "Lubrication: grid_spacing = 0 is outside (0, inf)");
@@ -146,4 +152,57 @@ TEST_CASE(
   const double cp = lub.pair_coefficient(mu, a, a, gap), closing = 2e-3;
   CHECK_THAT(-f1.x() * dt, WithinRel(0.5 * m * closing * -std::expm1(-cp * dt / (0.5 * m)), 1e-12));
   CHECK(-f1.x() * dt <= 0.5 * m * closing * (1.0 + 1e-12));
+}
+
+TEST_CASE("The resolved-offset form subtracts the exact force at the widened gap and vanishes at the cut-off",
+          "[coupling][lubrication]") {
+  // F = 6 pi mu k^2 (f(h) - f(h_c)), f(x) = 1/x - 1/(x + delta): the exact leading-term force less
+  // the one at the gap widened by delta (what the grid resolves), docs/coupling.md.
+  const double mu = 1e-3, h = 1e-4, a = 4e-4, delta = 0.45 * h, hc = 3.0 * h;
+  const Lubrication lub({true, 3.0, 1e-3, 0.0, 0.45}, h);
+  CHECK(lub.cutoff_gap() == 3.0 * h);
+  const auto f = [&](double x) { return 1.0 / x - 1.0 / (x + delta); };
+  for (const double gap : {1e-6, 2e-5, 1e-4, 2.9e-4}) {
+    const double expect = 6.0 * pi * mu * a * a * (f(std::max(gap, 1e-3 * a)) - f(hc));
+    CHECK_THAT(lub.wall_coefficient(mu, a, gap), WithinRel(expect, 1e-13));
+    const double k = 0.5 * a;  // equal spheres
+    CHECK_THAT(lub.pair_coefficient(mu, a, a, gap),
+               WithinRel(6.0 * pi * mu * k * k * (f(std::max(gap, 1e-3 * a)) - f(hc)), 1e-13));
+  }
+  CHECK_THAT(lub.wall_coefficient(mu, a, hc * (1 - 1e-12)),
+             WithinAbs(0.0, 1e-9 * lub.wall_coefficient(mu, a, h)));
+  CHECK(lub.wall_coefficient(mu, a, hc) == 0.0);
+  // delta -> inf gives back the classic form (delta = 0 stands for it).
+  const Lubrication wide({true, 3.0, 1e-3, 0.0, 1e9}, h), classic({true, 3.0, 1e-3, 0.0, 0.0}, h);
+  CHECK_THAT(wide.wall_coefficient(mu, a, 2e-5), WithinRel(classic.wall_coefficient(mu, a, 2e-5), 1e-6));
+  CHECK_THAT(classic.wall_coefficient(mu, a, 2e-5),
+             WithinRel(6.0 * pi * mu * a * a * (1 / 2e-5 - 1 / hc), 1e-14));
+  // The smaller the offset, the more of the force the grid is taken to resolve.
+  CHECK(lub.wall_coefficient(mu, a, 2e-5) < classic.wall_coefficient(mu, a, 2e-5));
+}
+
+TEST_CASE("A cut-off in radii scales with the sphere, and the schemes get their calibrated corrections",
+          "[coupling][lubrication]") {
+  const double mu = 1e-3, h = 1e-4;
+  const Lubrication lub({true, 0.0, 1e-3, 0.4, 0.0}, h);
+  CHECK(lub.cutoff_gap(5e-4) == 0.4 * 5e-4);
+  CHECK(lub.wall_coefficient(mu, 5e-4, 1.99e-4) > 0.0);
+  CHECK(lub.wall_coefficient(mu, 2.5e-4, 1.01e-4) == 0.0);  // beyond 0.4 a of the smaller sphere
+  CHECK_THAT(lub.wall_coefficient(mu, 5e-4, 1e-4),
+             WithinRel(6.0 * pi * mu * 25e-8 * (1.0 / 1e-4 - 1.0 / 2e-4), 1e-14));
+  // pairs: the cut-off is 0.4 a*, a* = 2 a1 a2 / (a1 + a2)
+  const double a1 = 2e-4, a2 = 6e-4, astar = 2 * a1 * a2 / (a1 + a2);
+  CHECK(lub.pair_coefficient(mu, a1, a2, 0.399 * astar) > 0.0);
+  CHECK(lub.pair_coefficient(mu, a1, a2, 0.401 * astar) == 0.0);
+  // calibrated_lubrication<Scheme>(): docs/coupling.md, "Lubrication below the grid".
+  constexpr LubricationParams fd = calibrated_lubrication<FictitiousDomain<WithRotation>>();
+  CHECK(fd.cutoff_cells == 3.0);
+  CHECK(fd.resolved_offset_cells == 0.45);
+  CHECK(calibrated_lubrication<FictitiousDomain<WithoutRotation>>().resolved_offset_cells == 0.45);
+  constexpr LubricationParams df = calibrated_lubrication<DirectForcing<>>();
+  CHECK(df.cutoff_cells == 0.0);
+  CHECK(df.cutoff_radii == 0.4);
+  CHECK(df.resolved_offset_cells == 0.0);
+  CHECK(df.enabled);
+  CHECK(fd.enabled);
 }

@@ -2,7 +2,6 @@
 // two-wall series (issue 11, Verification item 2), with its grid convergence. The cases are
 // the functions of examples/11_resolved_verification/cases.hpp (the example runs the full
 // study: d/W = 0.1 ... 0.5, both schemes, finer grids).
-// The resolved approach to one wall with the lubrication correction against Brenner (item 4).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -41,29 +40,4 @@ TEST_CASE("Direct forcing gives Faxen's two-wall drag within 3 % at d/W = 0.3 an
   CHECK(order > 1.0);  // the retracted markers converge at about second order here
   CHECK_THAT(fine.k, WithinRel(fine.faxen, 0.03));
 }
-
-TEST_CASE(
-    "Direct forcing with the lubrication correction follows Brenner's sphere-wall approach within 10 % at "
-    "gaps of 0.05-1 radius",
-    "[coupling][direct-forcing][lubrication]") {
-  // Reference: Brenner (1961) exact series, lambda = F / (6 pi mu a U) = 21.586 / 11.459 /
-  // 5.305 / 3.205 / 2.126 at gap/a = 0.05 / 0.1 / 0.25 / 0.5 / 1. The sphere (12 cells/D) is
-  // held with its velocity towards the bottom wall of a 4 D high slot, lateral period 4 D
-  // (cases.hpp). Measured with the correction (cut-off 2 cells = 0.33 a): -2.5 / -3.3 / -6.7 /
-  // -7.0 / +2.1 %; without it the resolved force saturates near lambda = 4 below a gap of 2
-  // cells (4.05 / 4.08 at 0.05 / 0.1 a: 19 % / 36 % of Brenner), the gap being unresolved and
-  // the markers whose support reaches the wall off. Tolerance 10 %: the worst measured error
-  // (-7 % at 0.5 a, where the correction is off and the resolved gap is 3 cells) plus the
-  // far wall's and images' share (+2 % at 1 a). At 8 cells/D the errors are +2.6 / +5.9 / +13.8 /
-  // -2.1 / +5.2 % (example 11).
-  using DF = coupling::DirectForcing<>;
-  for (const double gap : {0.05, 0.1, 0.25, 0.5, 1.0}) {
-    const WallApproach r = approach_wall<DF>(12, gap, true);
-    INFO("gap/a = " << gap << ": lambda " << r.lambda << " (lubrication " << r.lubrication << "), Brenner "
-                    << r.brenner);
-    CHECK_THAT(r.lambda, WithinRel(r.brenner, 0.10));
-  }
-  const WallApproach bare = approach_wall<DF>(12, 0.1, false);
-  INFO("without lubrication at gap/a = 0.1: lambda " << bare.lambda << ", Brenner " << bare.brenner);
-  CHECK(bare.lambda < 0.5 * bare.brenner);
-}
+// The approach to a wall with the lubrication correction (item 4): lubrication_approach.test.cpp.

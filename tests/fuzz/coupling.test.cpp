@@ -18,6 +18,8 @@ TEST_CASE("Fuzz: invalid SolidFraction parameters are rejected, naming the param
 TEST_CASE("Fuzz: invalid Lubrication parameters are rejected, naming the parameter", "[fuzz][coupling]") {
   ParamFuzz<LubricationParams> fuzz("Lubrication", {});
   fuzz.positive("cutoff_cells", &LubricationParams::cutoff_cells)
+      .non_negative("cutoff_radii", &LubricationParams::cutoff_radii)
+      .non_negative("resolved_offset_cells", &LubricationParams::resolved_offset_cells)
       .in_range("min_gap_fraction", &LubricationParams::min_gap_fraction, 0.0, 1.0)
       .invalid_values("min_gap_fraction", &LubricationParams::min_gap_fraction, {0.0, 1.0});
   fuzz.run([](const LubricationParams& p) { (void)Lubrication(p, 1e-4); });

@@ -118,5 +118,5 @@ TEST_CASE("Resolved-solver parameters are checked at construction", "[solver][er
   p.flow.max_time_step = 1e-3;
   p.lubrication.cutoff_cells = 0.0;
   CHECK_THROWS_WITH(Solver(geometry::Box{}, rheology::Newtonian({1e-3}), {dem::Material{}}, p),
-                    "Lubrication: cutoff_cells = 0 is outside (0, inf)");
+                    "Lubrication: cutoff_cells = 0 is outside (0, inf) when cutoff_radii = 0");
 }

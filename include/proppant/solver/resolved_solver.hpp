@@ -75,7 +75,8 @@ struct ResolvedSolverParams {
   typename dem::Simulation<L>::Params dem{};    ///< DEM engine (its time_step is dt_DEM)
   typename C::Params coupling{};                ///< coupling scheme
   coupling::CouplingIntervalParams interval{};  ///< DEM sub-steps per fluid step
-  coupling::LubricationParams lubrication{};    ///< sub-grid lubrication (on by default)
+  coupling::LubricationParams lubrication =
+      coupling::calibrated_lubrication<C>();  ///< sub-grid lubrication (on)
 };
 
 /// Reached only when a role check fails: the static_asserts say what went wrong.
@@ -245,7 +246,8 @@ class ResolvedSolver<R, L, C, G, T> {
     }
     if (lubrication_.enabled()) {
       const auto& dom = dem_.domain();
-      const double reach = lubrication_.cutoff_gap();
+      const double reach = lubrication_.cutoff_gap(
+          P.radius.empty() ? 0.0 : *std::max_element(P.radius.begin(), P.radius.end()));
       solver::detail::for_lubrication_pairs(
           P.position, P.radius, dom, reach, pairs_, [&](std::size_t i, std::size_t j, const Vec3& sep) {
             const Vec3 f =

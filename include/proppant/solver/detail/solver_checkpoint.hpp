@@ -35,7 +35,8 @@ struct SolverCheckpoint {
     const auto& iv = s.params_.interval;
     b << iv.fixed_substeps << iv.particle_cfl << iv.max_substeps;
     const auto& lu = s.params_.lubrication;
-    b << static_cast<std::uint8_t>(lu.enabled) << lu.cutoff_cells << lu.min_gap_fraction;
+    b << static_cast<std::uint8_t>(lu.enabled) << lu.cutoff_cells << lu.min_gap_fraction << lu.cutoff_radii
+      << lu.resolved_offset_cells;
     b << s.dem_max_step_;
     return io::detail::fnv1a(b.bytes());
   }
