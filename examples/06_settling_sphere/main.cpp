@@ -14,7 +14,7 @@
 // its criterion: the simulated peak within 10 %. The cells are cubes of
 // h = D / cells-per-diameter; the box is rounded to whole cells (at 16 cells/D: 107 x 107 x 171
 // cells, 100.3 x 100.3 x 160.3 mm). The fluid force comes from the chosen coupling scheme,
-// contacts from Hertz-Mindlin, lubrication below two cells from coupling/lubrication.hpp.
+// contacts from Hertz-Mindlin, lubrication below the grid from coupling/lubrication.hpp.
 // Step: the sphere moves at most a quarter cell per step at u_inf, and dt <= tau_p / 10 with
 // tau_p = rho_p D^2 / (18 mu) (the fluid force is held one step behind the particle).
 // Writes

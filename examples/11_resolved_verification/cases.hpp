@@ -213,7 +213,7 @@ struct WallApproach {
 /// bottom wall and moving towards it at U (Re = 1e-4), lateral period lateral_over_d * d,
 /// d / h = cells_per_d. The far wall and the images change lambda little: near the bottom wall
 /// the sphere's far field is a wall-bounded force dipole (Blake 1971) decaying like r^-3.
-/// The lubrication correction (coupling/lubrication.hpp, cut-off 2 cells) on or off.
+/// The lubrication correction (coupling/lubrication.hpp, calibrated per scheme) on or off.
 template <class Scheme>
 WallApproach approach_wall(double cells_per_d, double gap_over_a, bool lubrication, double w_over_d = 4.0,
                            double lateral_over_d = 4.0, double t_end = 0.3, double dt = 0.01) {

@@ -20,13 +20,16 @@ namespace {
 // (DirectForcing at 1 a, where no correction acts: the resolved force itself, with the far
 // wall's and the images' share), plus 2 % for the slot not being Brenner's half-space.
 template <class Scheme>
-void check_approach(const char* name) {
+WallApproach check_approach(const char* name) {
+  WallApproach at_one_cell;  // gap 0.25 a = 1 cell at 8 cells/D
   for (const double gap : {0.05, 0.1, 0.25, 0.5, 1.0}) {
     const WallApproach r = approach_wall<Scheme>(8, gap, true);
     INFO(name << " gap/a = " << gap << ": lambda " << r.lambda << " (lubrication " << r.lubrication
               << "), Brenner " << r.brenner << ", error " << r.error());
     CHECK_THAT(r.lambda, WithinRel(r.brenner, 0.07));
+    if (gap == 0.25) at_one_cell = r;
   }
+  return at_one_cell;
 }
 }  // namespace
 
@@ -38,8 +41,7 @@ TEST_CASE(
   // over-resisted by +21 % at 1 cell (0.25 a): the stencil's resolved force keeps rising below
   // the cut-off, so the part it resolves is counted twice.
   using FD = coupling::FictitiousDomain<coupling::WithRotation>;
-  check_approach<FD>("FictitiousDomain");
-  const WallApproach r = approach_wall<FD>(8, 0.25, true);
+  const WallApproach r = check_approach<FD>("FictitiousDomain");
   const double a = 0.125, h = 0.25 / 8, gap = 0.25 * a;
   const double classic = a / gap - a / (2.0 * h);  // 6 pi mu a^2 (1/h - 1/h_c) / (6 pi mu a U)
   INFO("resolved " << r.lambda - r.lubrication << ", + classic 2-cell form "
