@@ -196,9 +196,9 @@ TEST_CASE("A cut-off in radii scales with the sphere, and the schemes get their 
   CHECK(lub.pair_coefficient(mu, a1, a2, 0.401 * astar) == 0.0);
   // calibrated_lubrication<Scheme>(): docs/coupling.md, "Lubrication below the grid".
   constexpr LubricationParams fd = calibrated_lubrication<FictitiousDomain<WithRotation>>();
-  CHECK(fd.cutoff_cells == 3.0);
-  CHECK(fd.resolved_offset_cells == 0.45);
-  CHECK(calibrated_lubrication<FictitiousDomain<WithoutRotation>>().resolved_offset_cells == 0.45);
+  CHECK(fd.cutoff_cells == 2.5);
+  CHECK(fd.resolved_offset_cells == 0.55);
+  CHECK(calibrated_lubrication<FictitiousDomain<WithoutRotation>>().resolved_offset_cells == 0.55);
   constexpr LubricationParams df = calibrated_lubrication<DirectForcing<>>();
   CHECK(df.cutoff_cells == 0.0);
   CHECK(df.cutoff_radii == 0.4);

@@ -36,8 +36,8 @@ WallApproach check_approach(const char* name) {
 TEST_CASE(
     "Fictitious domain with the calibrated lubrication follows Brenner's approach within 7 % at 0.05-1 a",
     "[coupling][fictitious-domain][lubrication]") {
-  // Measured (8 cells/D, interface stencil, resolved offset 0.45 cells, cut-off 3 cells):
-  // -4.9 / -1.4 / +3.8 / +1.8 / +1.3 %. The classic form at 2 cells (the earlier default)
+  // Measured (8 cells/D, interface stencil, resolved offset 0.55 cells, cut-off 2.5 cells):
+  // -1.6 / +2.0 / +4.9 / +0.2 / +1.3 %. The classic form at 2 cells (the earlier default)
   // over-resisted by +21 % at 1 cell (0.25 a): the stencil's resolved force keeps rising below
   // the cut-off, so the part it resolves is counted twice.
   using FD = coupling::FictitiousDomain<coupling::WithRotation>;

@@ -21,7 +21,7 @@
 /// cut-off" form of waLBerla and Lethe (a resolved force frozen at its cut-off value below it).
 /// Both forms are continuous (zero) at h_c. Calibrated per scheme against Brenner's
 /// sphere-wall approach (calibrated_lubrication<Scheme>()): FictitiousDomain (interface
-/// stencil) delta = 0.45 cells, h_c = 3 cells; DirectForcing the classic form with h_c = 0.4 a
+/// stencil) delta = 0.55 cells, h_c = 2.5 cells; DirectForcing the classic form with h_c = 0.4 a
 /// (its resolved force stops rising at lambda ~ 4 at every resolution, so its cut-off scales
 /// with the radius, not the cell). The bare LubricationParams{} is the classic 2-cell form.
 /// Applied for 0 < h < h_c only (at h <= 0 the contact law takes over); below h_min the gap
@@ -66,15 +66,15 @@ struct DirectForcingParams;     // coupling/direct_forcing.hpp
 
 /// The correction calibrated for a coupling scheme against Brenner's sphere-wall approach at
 /// gaps 0.05-1 a, 4-16 cells per diameter (docs/coupling.md, "Lubrication below the grid"):
-/// FictitiousDomain (calibrated with the interface stencil) resolved offset 0.45 cells, cut-off
-/// 3 cells; DirectForcing the classic form with the cut-off 0.4 a; any other scheme the bare
+/// FictitiousDomain (calibrated with the interface stencil) resolved offset 0.55 cells, cut-off
+/// 2.5 cells; DirectForcing the classic form with the cut-off 0.4 a; any other scheme the bare
 /// default (classic, 2 cells).
 template <class Scheme>
 constexpr LubricationParams calibrated_lubrication() {
   LubricationParams p;
   if constexpr (std::is_same_v<typename Scheme::Params, FictitiousDomainParams>) {
-    p.cutoff_cells = 3.0;
-    p.resolved_offset_cells = 0.45;
+    p.cutoff_cells = 2.5;
+    p.resolved_offset_cells = 0.55;
   } else if constexpr (std::is_same_v<typename Scheme::Params, DirectForcingParams>) {
     p.cutoff_cells = 0.0;
     p.cutoff_radii = 0.4;
