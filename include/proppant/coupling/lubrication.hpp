@@ -24,6 +24,8 @@
 /// stencil) delta = 0.55 cells, h_c = 2.5 cells; DirectForcing the classic form with h_c = 0.4 a
 /// (its resolved force stops rising at lambda ~ 4 at every resolution, so its cut-off scales
 /// with the radius, not the cell). The bare LubricationParams{} is the classic 2-cell form.
+/// Calibrated on a held sphere after 0.3 W^2/nu of a slot (the resolved force at sub-cell gaps
+/// still rises after that, docs/coupling.md); pairs use the same form with a*, not calibrated.
 /// Applied for 0 < h < h_c only (at h <= 0 the contact law takes over); below h_min the gap
 /// is clamped to h_min (not zeroed), h_min = min_gap_fraction * a* with a* = 2 a1 a2/(a1+a2)
 /// (one value per pair, so F_2 = -F_1 exactly) or a for a wall. On by default. Use
