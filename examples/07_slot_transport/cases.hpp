@@ -39,7 +39,7 @@ struct CaseSpec {
   double poisson = 0.45;        // nu
   double leak = 0.0;            // fluid-loss velocity a (3.9) through each wall [m/s]
   double y0_over_d = -1.0;      // single: centre height above the wall y = 0 in d (< 0: centre plane)
-  double min_shear_rate = 1.0;  // power law: the low-shear cut-off [1/s] (run_slot: u_max / B)
+  double min_shear_rate = 1.0;  // power law: the low-shear cut-off [1/s] (run_slot: the slot's)
   bool gravity = false;         // settling along -z while transported (beyond the dissertation)
   bool lubrication = true;      // the solver's sub-grid lubrication (false: as the dissertation)
   double t_end = 0.1;           // simulated time [s]
@@ -83,10 +83,13 @@ inline dem::Material material(const CaseSpec& s) {
   return m;
 }
 
-/// The fluid model: Newtonian mu, or power law (K, n) with the low-shear cut-off at the slot's
-/// mean shear rate u_max / B: the lubrication correction evaluates the viscosity at zero shear,
-/// i.e. at the cut-off (the default cut-off 1e-3 1/s gives K 1e-3^(n-1) = 25 Pa s for K 0.1,
-/// n 0.2, and that stiff force, held over the DEM sub-steps, drives particles into overlap).
+/// The fluid model: Newtonian mu, or power law (K, n) with the slot's low-shear cut-off
+/// (geometry::Slot::power_law_min_shear_rate: 1e-3 u_max / B, which leaves the profile (3.1)
+/// and its centre velocity (3.10) intact; tests/geometry/slot_power_law.test.cpp). The
+/// lubrication correction takes the film's viscosity at the film's shear rate |v_rel| / gap
+/// (ResolvedSolver::film_viscosity), not the cut-off's. Until 2026-12-15 the cut-off was u_max / B,
+/// because the correction then took the viscosity at zero shear; that made the core Newtonian
+/// and the centre velocity 1.125 u_max (Figure 3.5's u_p / u_max > 1).
 template <class R>
 R fluid(const CaseSpec& s);
 template <>
@@ -219,7 +222,7 @@ CaseResult run_slot(const CaseSpec& spec) {
   const geometry::Slot slot(gp);
   using S = SolverOf<R, geometry::Slot>;
   CaseSpec fs = spec;
-  fs.min_shear_rate = slot.max_velocity() / (0.5 * slot.width());
+  fs.min_shear_rate = slot.power_law_min_shear_rate();
   S s = make_solver<S, R>(slot, fs, gp.fluid_density);
   s.flow().set_velocity([&](const Vec3& x) { return Vec3(slot.profile(x.y() - gp.origin.y()), 0, 0); });
   const double U = slot.modified_velocity(), w = slot.width();

@@ -165,6 +165,14 @@ class Slot {
     return correlations::slot_velocity(std::clamp(y, 0.0, width_), width_, max_velocity(),
                                        params_.flow_index);
   }
+  /// Low-shear cut-off gamma_min [1/s] for a power-law fluid (rheology::PowerLaw) in this slot:
+  /// 1e-3 of the mean shear rate u_max / B (B = W / 2). The power-law shear rate falls as
+  /// (y'/B)^(1/n) towards the centre (y' from it), so only |y'| < B (1e-3 n / (n + 1))^n is cut
+  /// off (y'_c = 0.18 B at n 0.2), where the fluid is Newtonian and shears more: at a fixed
+  /// pressure gradient the centre velocity rises by (1/2 - n/(n+1)) (1/n + 1) (y'_c/B)^(1/n+1)
+  /// u_max, 6e-5 u_max at n 0.2. (u_max / B itself cut off 0.70 B and gave 1.125 u_max, the
+  /// defect of Figure 3.5 before 2026-12-15.) Newtonian fluids need no cut-off.
+  double power_law_min_shear_rate() const { return 1.0e-3 * max_velocity() / (0.5 * width_); }
 
  private:
   static Params checked(const Params& p) {

@@ -238,7 +238,6 @@ class ResolvedSolver<R, L, C, G, T> {
     const std::size_t n = P.position.size();
     const double rho = flow_.params().density;
     const Vec3 g = dem_.params().gravity;
-    const double mu = flow_.fluid().viscosity(0.0);
     for (std::size_t i = 0; i < n; ++i) {
       const double r = P.radius[i];
       P.external_force[i] -= rho * (4.0 / 3.0 * pi * r * r * r) * g;
@@ -248,9 +247,11 @@ class ResolvedSolver<R, L, C, G, T> {
       const double reach = lubrication_.cutoff_gap();
       solver::detail::for_lubrication_pairs(
           P.position, P.radius, dom, reach, pairs_, [&](std::size_t i, std::size_t j, const Vec3& sep) {
-            const Vec3 f =
-                lubrication_.held_pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j],
-                                             P.inverse_mass[i], P.inverse_mass[j], hold);
+            const double ri = P.radius[i], rj = P.radius[j];
+            const double mu = film_viscosity(P.velocity[i] - P.velocity[j], sep.norm() - ri - rj,
+                                             2.0 * ri * rj / (ri + rj));
+            const Vec3 f = lubrication_.held_pair_force(mu, ri, rj, sep, P.velocity[i], P.velocity[j],
+                                                        P.inverse_mass[i], P.inverse_mass[j], hold);
             P.external_force[i] += f;
             P.external_force[j] -= f;
           });
@@ -258,9 +259,28 @@ class ResolvedSolver<R, L, C, G, T> {
         for (const auto& w : walls_) {
           const dem::WallTouch t =
               std::visit([&](const auto& wall) { return wall.closest(P.position[i]); }, w);
-          P.external_force[i] += lubrication_.held_wall_force(
-              mu, P.radius[i], t.distance - P.radius[i], t.normal, P.velocity[i], P.inverse_mass[i], hold);
+          const double gap = t.distance - P.radius[i];
+          if (!(gap > 0.0) || gap >= reach) continue;
+          const double mu = film_viscosity(P.velocity[i], gap, P.radius[i]);
+          P.external_force[i] += lubrication_.held_wall_force(mu, P.radius[i], gap, t.normal, P.velocity[i],
+                                                              P.inverse_mass[i], hold);
         }
+    }
+  }
+
+  /// The viscosity of the lubrication film [Pa s] between two surfaces at `gap` [m] moving at
+  /// `relative_velocity` [m/s]: a Newtonian fluid's mu; a shear-dependent fluid's viscosity at
+  /// the film's shear rate |v_rel| / h (h the gap, floored like the correction's at
+  /// min_gap_fraction x a*, a* the reduced radius), not at zero shear: a sliding or approaching
+  /// sphere thins the film. |v_rel| / h is the shear rate of plain sliding and the lowest of a
+  /// squeeze film, so this is an upper estimate of the film's viscosity, itself bounded by the
+  /// fluid's low-shear cut-off (rheology::PowerLaw::min_shear_rate) for surfaces at rest.
+  double film_viscosity(const Vec3& relative_velocity, double gap, double a_star) const {
+    if constexpr (!R::shear_dependent) {
+      return flow_.fluid().viscosity(0.0);
+    } else {
+      const double h = std::max(gap, lubrication_.params().min_gap_fraction * a_star);
+      return flow_.fluid().viscosity(relative_velocity.norm() / h);
     }
   }
 
