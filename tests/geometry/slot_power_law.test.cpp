@@ -76,7 +76,8 @@ TEST_CASE("A power-law slot (n 0.2, Re_s 1000) reaches (3.10)'s centre velocity 
                                       << old.u_over_umax << " (change " << old.change << ")");
   CHECK(now.change < 2e-3);  // steady
   // 1 %: the discretisation of the steep wall layer (the power-law shear rate rises as (y'/B)^5
-  // to 6 u_max / B at the wall) on 32 cells, measured 2026-12-15 (docs/validation.md); the
+  // to 6 u_max / B at the wall) on 32 cells: measured 2026-12-15 0.9972 u_max (-0.28 %), changing
+  // by 2e-4 over the last 20 %, the old cut-off 1.102 and rising (docs/validation.md); the
   // cut-off itself moves the steady centre velocity by 5e-5 (the 1-D solve).
   CHECK(std::abs(now.u_over_umax - 1.0) < 0.01);
   CHECK(old.u_over_umax > 1.05);  // the defect the check exists for
