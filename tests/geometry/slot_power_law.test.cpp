@@ -3,13 +3,17 @@
 // power-law profile (3.1), whose centre velocity is (3.10)'s u_max; the former cut-off u_max / B
 // (a Newtonian core over 70 % of the width at n 0.2) gives 1.125 u_max (a 1-D steady solve of the
 // cut-off slot at the same flux: 1.1247; with 1e-3 u_max / B: 1.00005) and fails the same check.
+// And the lubrication film's viscosity (no longer the zero-shear one) that made the small
+// cut-off usable.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "proppant/cfd/incompressible_flow.hpp"
 #include "proppant/geometry/slot.hpp"
+#include "proppant/rheology/newtonian.hpp"
 #include "proppant/rheology/power_law.hpp"
+#include "proppant/solver/detail/lubrication_pairs.hpp"
 
 using namespace proppant;
 using namespace proppant::geometry;
@@ -81,4 +85,26 @@ TEST_CASE("A power-law slot (n 0.2, Re_s 1000) reaches (3.10)'s centre velocity 
   // cut-off itself moves the steady centre velocity by 5e-5 (the 1-D solve).
   CHECK(std::abs(now.u_over_umax - 1.0) < 0.01);
   CHECK(old.u_over_umax > 1.05);  // the defect the check exists for
+}
+
+TEST_CASE("The lubrication film takes the power-law viscosity at |v_rel| / gap, bounded by the cut-off",
+          "[geometry][slot][solver][power_law]") {
+  rheology::PowerLaw::Params pl;
+  pl.consistency = 0.1;
+  pl.flow_index = 0.2;
+  pl.min_shear_rate = 0.5;
+  const rheology::PowerLaw fluid(pl);
+  const double a = 2e-4, fraction = 1e-3;
+  // Sliding at 0.1 m/s over a 1e-5 m gap: 1e4 1/s, K 1e4^(-0.8).
+  CHECK_THAT(solver::detail::film_viscosity(fluid, Vec3(0.1, 0.0, 0.0), 1e-5, a, fraction),
+             Catch::Matchers::WithinRel(0.1 * std::pow(1e4, -0.8), 1e-12));
+  // The gap floored at min_gap_fraction a (2e-7 m) as in the correction: 0.1 m/s / 2e-7 m.
+  CHECK_THAT(solver::detail::film_viscosity(fluid, Vec3(0.0, 0.06, 0.08), 1e-9, a, fraction),
+             Catch::Matchers::WithinRel(0.1 * std::pow(0.1 / 2e-7, -0.8), 1e-12));
+  // At rest: the fluid's cut-off, K gamma_min^(n-1), the former (zero-shear) value.
+  CHECK_THAT(solver::detail::film_viscosity(fluid, Vec3::Zero(), 1e-5, a, fraction),
+             Catch::Matchers::WithinRel(fluid.viscosity(0.0), 1e-14));
+  // Newtonian: mu whatever the motion.
+  CHECK(solver::detail::film_viscosity(rheology::Newtonian({1e-3}), Vec3(1.0, 0.0, 0.0), 1e-6, a, fraction) ==
+        1e-3);
 }

@@ -268,20 +268,10 @@ class ResolvedSolver<R, L, C, G, T> {
     }
   }
 
-  /// The viscosity of the lubrication film [Pa s] between two surfaces at `gap` [m] moving at
-  /// `relative_velocity` [m/s]: a Newtonian fluid's mu; a shear-dependent fluid's viscosity at
-  /// the film's shear rate |v_rel| / h (h the gap, floored like the correction's at
-  /// min_gap_fraction x a*, a* the reduced radius), not at zero shear: a sliding or approaching
-  /// sphere thins the film. |v_rel| / h is the shear rate of plain sliding and the lowest of a
-  /// squeeze film, so this is an upper estimate of the film's viscosity, itself bounded by the
-  /// fluid's low-shear cut-off (rheology::PowerLaw::min_shear_rate) for surfaces at rest.
+  /// The lubrication film's viscosity (solver/detail/lubrication_pairs.hpp: at |v_rel| / gap).
   double film_viscosity(const Vec3& relative_velocity, double gap, double a_star) const {
-    if constexpr (!R::shear_dependent) {
-      return flow_.fluid().viscosity(0.0);
-    } else {
-      const double h = std::max(gap, lubrication_.params().min_gap_fraction * a_star);
-      return flow_.fluid().viscosity(relative_velocity.norm() / h);
-    }
+    return solver::detail::film_viscosity(flow_.fluid(), relative_velocity, gap, a_star,
+                                          lubrication_.params().min_gap_fraction);
   }
 
   friend struct solver::detail::SolverCheckpoint;
