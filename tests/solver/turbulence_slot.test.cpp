@@ -223,3 +223,101 @@ TEST_CASE("A turbulent coupled run restarted from its checkpoint continues bitwi
   d.add_particle(sp);
   CHECK_THROWS_AS(d.load(dir / "half.bin"), IoError);
 }
+
+namespace {
+
+// The sections of checkpoint `from` rewritten to `to` with the same header, the "dem" section cut
+// to half its bytes (its checksum recomputed, so only the DEM's own reader can refuse it).
+template <class S>
+void write_with_truncated_dem(const S& s, const std::filesystem::path& from,
+                              const std::filesystem::path& to) {
+  const io::CheckpointReader r(from, S::checkpoint_kind(), s.configuration_digest());
+  io::CheckpointWriter w(to, S::checkpoint_kind(), s.configuration_digest());
+  for (const char* name : {"configuration", "solver", "flow", "dem", "coupling"}) {
+    REQUIRE(r.has(name));
+    std::string body;
+    r.section(name, [&](io::BinaryIn& in) {
+      body.assign(in.remaining(), '\0');
+      in.read_array(body.data(), body.size());
+    });
+    if (std::string(name) == "dem") body.resize(body.size() / 2);
+    w.section(name, [&](io::BinaryOut& o) { o.write_array(body.data(), body.size()); });
+  }
+  w.commit();
+}
+
+}  // namespace
+
+TEST_CASE("A refused turbulent checkpoint names the mismatch and leaves the solver bitwise as it was",
+          "[solver][turbulence][checkpoint]") {
+  const auto dir = std::filesystem::path(PROPPANT_TEST_OUTPUT_DIR) / "checkpoint" / "turbulence_refusal";
+  std::filesystem::create_directories(dir);
+  // a takes the refused loads; b, built and stepped the same way, is never touched.
+  ChannelSolver<cfd::KEpsilon> a = make_coupled<cfd::KEpsilon>();
+  ChannelSolver<cfd::KEpsilon> b = make_coupled<cfd::KEpsilon>();
+  for (int n = 0; n < 4; ++n) {
+    a.step();
+    b.step();
+  }
+  auto same_as_untouched = [&](const std::string& tag) {
+    a.save(dir / (tag + "_a.bin"));
+    b.save(dir / (tag + "_b.bin"));
+    CHECK(a.steps() == b.steps());
+    CHECK(bytes_of(dir / (tag + "_a.bin")) == bytes_of(dir / (tag + "_b.bin")));
+    for (int n = 0; n < 3; ++n) {  // and the next steps are the untouched copy's, bit for bit
+      a.step();
+      b.step();
+    }
+    a.save(dir / (tag + "_a_next.bin"));
+    b.save(dir / (tag + "_b_next.bin"));
+    CHECK(bytes_of(dir / (tag + "_a_next.bin")) == bytes_of(dir / (tag + "_b_next.bin")));
+    CHECK(a.turbulence().kinetic_energy(3, 1, 2) == b.turbulence().kinetic_energy(3, 1, 2));
+    CHECK(a.particles().position[0] == b.particles().position[0]);
+  };
+
+  SECTION("a checkpoint of other closure constants is refused naming them, before any state is read") {
+    // Written by a solver of C_mu 0.1 (else identical) after 7 steps: another clock, other fields.
+    cfd::KEpsilon::Params other;
+    other.c_mu = 0.1;
+    dem::Material m;
+    m.density = 1.0;
+    ChannelSolver<cfd::KEpsilon> d(channel_box(), rheology::Newtonian({1.0 / re_tau}), {m}, a.params(),
+                                   dem::HertzMindlin{}, cfd::KEpsilon(other));
+    initialise(d.flow());
+    dem::ParticleSpec sp;
+    sp.position = Vec3(0.4, 1.0, 0.4);
+    sp.velocity = Vec3(1.1 * ub, 0.0, 0.0);
+    sp.radius = 2.0 * cell;
+    d.add_particle(sp);
+    for (int n = 0; n < 7; ++n) d.step();
+    d.save(dir / "other_c_mu.bin");
+    CHECK(d.configuration_digest() != a.configuration_digest());  // the closure's constants are in it
+    std::string message;
+    try {
+      a.load(dir / "other_c_mu.bin");
+    } catch (const IoError& e) {
+      message = e.what();
+    }
+    INFO(message);
+    CHECK(message.find("KEpsilon c_mu: 0.10000000000000001 in the checkpoint, 0.089999999999999997 in this "
+                       "solver") != std::string::npos);
+    CHECK(message.find("c1") == std::string::npos);  // only the mismatch is named
+    CHECK(a.steps() == 4);
+    same_as_untouched("constants");
+  }
+
+  SECTION("a checkpoint refused by the DEM's section after the flow's was read puts the state back") {
+    // Same configuration, 7 steps, its DEM section cut: the header and checksums pass, the flow
+    // section is read, the DEM's reader runs out of bytes.
+    ChannelSolver<cfd::KEpsilon> e = make_coupled<cfd::KEpsilon>();
+    for (int n = 0; n < 7; ++n) e.step();
+    e.save(dir / "seven.bin");
+    write_with_truncated_dem(e, dir / "seven.bin", dir / "cut_dem.bin");
+    CHECK_THROWS_AS(a.load(dir / "cut_dem.bin"), IoError);
+    CHECK(a.steps() == 4);
+    same_as_untouched("cut_dem");
+    // The intact file loads (the cut one differed only in its DEM section).
+    a.load(dir / "seven.bin");
+    CHECK(a.steps() == 7);
+  }
+}

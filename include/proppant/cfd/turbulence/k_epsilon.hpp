@@ -43,6 +43,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <variant>
@@ -99,6 +100,23 @@ class KEpsilon : public detail::TwoEquationState<KEpsilon> {
 
   const Params& params() const { return params_; }
   const LogLawWallFunction& wall_function() const { return wall_; }
+  /// Every constant that changes the solution, named (configuration_digest() and the coupled
+  /// checkpoint's mismatch message use them; Params::inflow, a function, is not among them).
+  std::vector<std::pair<std::string, double>> constants() const {
+    const auto& p = params_;
+    return {
+        {"c_mu", p.c_mu},
+        {"c1", p.c1},
+        {"c2", p.c2},
+        {"sigma_k", p.sigma_k},
+        {"sigma_epsilon", p.sigma_epsilon},
+        {"von_karman_constant", p.von_karman_constant},
+        {"log_law_intercept", p.log_law_intercept},
+        {"wall_function (0 standard, 1 scalable)", static_cast<double>(static_cast<int>(p.wall_function))},
+        {"inflow_intensity", p.inflow_intensity},
+        {"inflow_length_scale", p.inflow_length_scale},
+        {"max_substeps", static_cast<double>(p.max_substeps)}};
+  }
 
   /// Allocate the fields on the engine's grid, uniform at the initial values.
   void attach(const MacGrid& grid) {
@@ -213,15 +231,6 @@ class KEpsilon : public detail::TwoEquationState<KEpsilon> {
     require_non_negative(name(), "inflow_length_scale", p.inflow_length_scale);
     if (p.max_substeps < 1) throw_invalid(name(), "max_substeps", p.max_substeps, "[1, inf)");
     return p;
-  }
-
-  std::uint64_t params_digest() const {
-    io::BinaryOut b;
-    b << std::string(name()) << params_.c_mu << params_.c1 << params_.c2 << params_.sigma_k
-      << params_.sigma_epsilon << params_.von_karman_constant << params_.log_law_intercept
-      << static_cast<int>(params_.wall_function) << params_.inflow_intensity << params_.inflow_length_scale
-      << params_.max_substeps;
-    return io::detail::fnv1a(b.bytes());
   }
 
   // Near-wall faces with their distance, viscosity and tangential speed.

@@ -89,6 +89,19 @@ class LaunderSharmaKEpsilon : public detail::TwoEquationState<LaunderSharmaKEpsi
   explicit LaunderSharmaKEpsilon(Params p) : params_(validated(std::move(p))) {}
 
   const Params& params() const { return params_; }
+  /// Every constant that changes the solution, named (configuration_digest() and the coupled
+  /// checkpoint's mismatch message use them; Params::inflow, a function, is not among them).
+  std::vector<std::pair<std::string, double>> constants() const {
+    const auto& p = params_;
+    return {{"c_mu", p.c_mu},
+            {"c1", p.c1},
+            {"c2", p.c2},
+            {"sigma_k", p.sigma_k},
+            {"sigma_epsilon", p.sigma_epsilon},
+            {"inflow_intensity", p.inflow_intensity},
+            {"inflow_length_scale", p.inflow_length_scale},
+            {"max_substeps", static_cast<double>(p.max_substeps)}};
+  }
 
   /// The damping functions of the model at the turbulence Reynolds number Rt = k^2 / (nu eps~).
   static double f_mu(double rt) { return std::exp(-3.4 / ((1.0 + rt / 50.0) * (1.0 + rt / 50.0))); }
@@ -195,14 +208,6 @@ class LaunderSharmaKEpsilon : public detail::TwoEquationState<LaunderSharmaKEpsi
     require_non_negative(name(), "inflow_length_scale", p.inflow_length_scale);
     if (p.max_substeps < 1) throw_invalid(name(), "max_substeps", p.max_substeps, "[1, inf)");
     return p;
-  }
-
-  std::uint64_t params_digest() const {
-    io::BinaryOut b;
-    b << std::string(name()) << params_.c_mu << params_.c1 << params_.c2 << params_.sigma_k
-      << params_.sigma_epsilon << params_.inflow_intensity << params_.inflow_length_scale
-      << params_.max_substeps;
-    return io::detail::fnv1a(b.bytes());
   }
 
   void update_cell_viscosity(const TurbulenceFlowState& s) {

@@ -4,12 +4,14 @@
 /// epsilon at cell centres (ghosts included), the eddy viscosity at cells and edges, the step
 /// counters, read access, set_state, the checkpoint, the inflow ghosts, the transport's sub-step
 /// count and the positivity check. The closure derives from TwoEquationState<Model> (CRTP) and
-/// supplies name(), params() (c_mu, the inflow settings, max_substeps), params_digest(), and the
+/// supplies name(), params() (c_mu, the inflow settings, max_substeps), constants() (every constant
+/// that changes its solution, named: the checkpoint's digest and its mismatch message), and the
 /// labels dissipation_label ("epsilon" or "epsilon~") and constants_label (for the checkpoint).
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,17 +65,27 @@ class TwoEquationState {
   }
 
   // ---- checkpoint (the flow engine's save/load carries it: viscosity_field.hpp) --------------
+  /// Digest of the closure's name and constants() (Params::inflow, a function, is not in it).
+  /// The coupled solver's checkpoint header includes it (solver/detail/solver_checkpoint.hpp),
+  /// so a file of other constants is refused before any state is read.
+  std::uint64_t configuration_digest() const {
+    io::BinaryOut b;
+    b << std::string(Model::name());
+    for (const auto& [name, value] : model().constants()) b << name << value;
+    return io::detail::fnv1a(b.bytes());
+  }
+
   /// k, the dissipation (whole fields, ghosts included, raw doubles), the step counters and a
   /// digest of the constants: what the next step reads (the rest is recomputed at its start).
   void save(io::BinaryOut& out) const {
-    out << model().params_digest() << steps_ << last_substeps_;
+    out << configuration_digest() << steps_ << last_substeps_;
     put_field(out, k_);
     put_field(out, eps_);
   }
   /// Restore what save() wrote; refuses another model's constants (IoError).
   void load(io::BinaryIn& in) {
     require_attached("load");
-    in.expect(model().params_digest(), std::string(Model::name()) + " constants " + Model::constants_label);
+    in.expect(configuration_digest(), std::string(Model::name()) + " constants " + Model::constants_label);
     in >> steps_ >> last_substeps_;
     get_field(in, k_, "k");
     get_field(in, eps_, Model::dissipation_label);
