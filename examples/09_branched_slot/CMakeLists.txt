@@ -3,6 +3,11 @@ proppant_add_example(09_branched_slot SOURCES main.cpp
 if(TARGET proppant::mpi)
   target_link_libraries(example_09_branched_slot PRIVATE proppant::mpi)
 endif()
+# The turbulent slot's flow field where a reference exists (the periodic channel at Re_tau 180
+# against MKM 1999, and at the slot's Re_s; docs/turbulence.md). A check driver, not an example.
+add_executable(example_09_turbulent_channel_check turbulent_channel_check.cpp)
+target_link_libraries(example_09_turbulent_channel_check PRIVATE proppant::proppant proppant_warnings)
+target_compile_definitions(example_09_turbulent_channel_check PRIVATE PROPPANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 proppant_add_usage_test(09_branched_slot 2 "option --figure: '6.99' is not valid; expected one of 6.3" --figure 6.99)
 proppant_add_usage_test(09_branched_slot 2 "option --re-s" --re-s 20000)
 proppant_add_usage_test(09_branched_slot 2 "option --re-s: .* with --rheology power-law" --re-s 4000 --rheology power-law)
