@@ -10,7 +10,7 @@
 //      Dean (1978) and the centre / bulk velocity ratio against the dissertation's "approximately
 //      1.2" (6.3.5), with the scalable function (the example's) and with the low-Re
 //      Launder-Sharma model integrated to the wall.
-// Prints CSV on stdout (three blocks, each with its header line). CPU: ~1 s in all.
+// Prints CSV on stdout (two blocks, each with its header line). CPU: ~5 s in all.
 //   example_09_turbulent_channel_check > channel.csv
 #include <algorithm>
 #include <cmath>
