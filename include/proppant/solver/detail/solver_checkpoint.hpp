@@ -65,6 +65,8 @@ struct SolverCheckpoint {
     e.emplace_back("lubrication.enabled", lu.enabled ? "1" : "0");
     e.emplace_back("lubrication.cutoff_cells", num(lu.cutoff_cells));
     e.emplace_back("lubrication.min_gap_fraction", num(lu.min_gap_fraction));
+    e.emplace_back("lubrication.cutoff_radii", num(lu.cutoff_radii));
+    e.emplace_back("lubrication.resolved_offset_cells", num(lu.resolved_offset_cells));
     e.emplace_back("configured DEM step", num(s.dem_max_step_));
     const auto& t = s.flow_.turbulence();
     if constexpr (requires { t.constants(); }) {
