@@ -56,7 +56,13 @@ int main(int argc, char** argv) {
   }
   if (c == "fd_slot" || c == "fd_cube") {
     FD s = make_case<FD>(slot);
-    return run([&] { s.step(); }, steps, c.c_str());
+    const int rc = run([&] { s.step(); }, steps, c.c_str());
+    std::printf("%s: momentum CG iterations in the last step %d (3 components)\n", c.c_str(),
+                s.flow().last_step().momentum_iterations);
+    const Vec3 f = s.dem().particles().external_force[0], t = s.dem().particles().external_torque[0];
+    std::printf("%s: particle 0 force %.17g %.17g %.17g N, torque %.17g %.17g %.17g N m\n", c.c_str(), f.x(),
+                f.y(), f.z(), t.x(), t.y(), t.z());
+    return rc;
   }
   std::fprintf(stderr, "unknown case '%s'\n", c.c_str());
   return 2;

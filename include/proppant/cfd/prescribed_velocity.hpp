@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "proppant/cfd/detail/prescribed_rows.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
@@ -187,20 +188,44 @@ class PrescribedSolve {
     x_.resize(n);
     diag_.resize(n);
     kappa_.resize(n);
-    for (Index k = 0; k < n; ++k) {
-      const Index q = idx_[static_cast<std::size_t>(k)];
-      const double a = 1.0 - beta * visc.diffusion_diagonal(L, c, q);  // diagonal of I - beta D
+    // A constant implicit viscosity on an unmasked layout is evaluated by runs of contiguous
+    // unknowns, bitwise the same (detail/prescribed_rows.hpp); its diagonal is one number.
+    const bool rows = by_rows(L, visc);
+    const double eta = rows ? visc.implicit_eta() : 0.0;
+    const double diag_rows = rows && n > 0 ? visc.diffusion_diagonal(L, c, idx_[0]) : 0.0;
+    auto set_row = [&](Index k, Index q, double diffusion_of_work, double diagonal) {
+      const double a = 1.0 - beta * diagonal;  // diagonal of I - beta D
       const double kap = kappa_full_[static_cast<std::size_t>(q)] *
                          (weighting_ == PrescribedWeighting::blend ? 2.0 * a - 1.0 : (a - 1.0) / 3.0);
-      b_[k] = rhs[q] + beta * visc.diffusion(L, c, work, q) + kap * up_[static_cast<std::size_t>(q)];
+      b_[k] = rhs[q] + beta * diffusion_of_work + kap * up_[static_cast<std::size_t>(q)];
       x_[k] = x[q];
       kappa_[k] = kap;
       diag_[k] = a + kap;
+    };
+    if (rows) {
+      detail::unknown_runs(idx_, runs_);
+      lap_.resize(static_cast<std::size_t>(L.n(0)) + 1);
+      for (const detail::UnknownRun& r : runs_) {
+        stencil::laplacian_row(L, work, r.q0, r.len, lap_.data());
+        for (Index i = 0; i < r.len; ++i)
+          set_row(r.k0 + i, r.q0 + i, eta * lap_[static_cast<std::size_t>(i)], diag_rows);
+      }
+    } else {
+      for (Index k = 0; k < n; ++k) {
+        const Index q = idx_[static_cast<std::size_t>(k)];
+        set_row(k, q, visc.diffusion(L, c, work, q), visc.diffusion_diagonal(L, c, q));
+      }
     }
     work.fill(0.0);  // the operator's scratch
     const JacobiPreconditioner jacobi(diag_);
-    const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
-    const CgResult res = conjugate_gradient(op, b_, x_, cg, jacobi);
+    CgResult res;
+    if (rows) {
+      const detail::RowPenalisedHelmholtz op{&L, &ghosts, &runs_, n, &work, &kappa_, c, beta, eta, t};
+      res = conjugate_gradient(op, b_, x_, cg, jacobi);
+    } else {
+      const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
+      res = conjugate_gradient(op, b_, x_, cg, jacobi);
+    }
     if (!res.converged) {
       std::ostringstream who;
       who << "IncompressibleFlow: Crank-Nicolson solve with prescribed velocity, component " << c
@@ -221,10 +246,20 @@ class PrescribedSolve {
       kappa_full_[static_cast<std::size_t>(q)] = -2.0;  // marks a prescribed face
       w_all += m.weight[s];
     }
-    L.for_active(c, [&](Index q) {
-      if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
-        r_free += x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
-    });
+    if (rows) {
+      detail::for_laplacian_rows(L, c, x, lap_, [&](Index q0, Index len, const double* lap) {
+        for (Index i = 0; i < len; ++i) {
+          const Index q = q0 + i;
+          if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
+            r_free += x[q] - beta * (eta * lap[i]) - rhs[q];
+        }
+      });
+    } else {
+      L.for_active(c, [&](Index q) {
+        if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
+          r_free += x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
+      });
+    }
     const auto& slot = entry_slot_[c];
     for (std::size_t e = 0; e < slot.size(); ++e) {
       if (slot[e] < 0) continue;
@@ -235,6 +270,16 @@ class PrescribedSolve {
   }
 
  private:
+  // Whether the solve runs by rows: a constant implicit viscosity (stencil::diffusion with one
+  // eta) on an unmasked layout.
+  template <class Viscosity>
+  static bool by_rows(const FaceLayout& L, const Viscosity& visc) {
+    if constexpr (requires { visc.implicit_is_constant() && visc.implicit_eta() > 0.0; })
+      return !L.masked() && visc.implicit_is_constant();
+    else
+      return false;
+  }
+
   struct Merged {
     std::vector<Index> face;
     std::vector<double> weight, velocity;
@@ -245,8 +290,9 @@ class PrescribedSolve {
   std::array<std::vector<int>, 3> entry_slot_;
   std::array<std::vector<double>, 3> entry_weight_, sum_weight_, impulse_;
   std::vector<int> slot_of_;
-  std::vector<double> kappa_full_, up_;
+  std::vector<double> kappa_full_, up_, lap_;
   std::vector<Index> idx_;
+  std::vector<detail::UnknownRun> runs_;
   VecX b_, x_, diag_, kappa_;
 };
 
