@@ -209,6 +209,13 @@ class MomentumSolver {
   // The direct solver of (I - beta D_c) for component c, when the normal axis has prescribed
   // values on both ends (or is periodic).
   void make_helmholtz_solver(const FaceLayout& L, int c, FftPlanning planning) {
+    if (auto sp = box_helmholtz_axes(L, c)) helmholtz_[c].emplace(std::move(*sp), planning);
+  }
+
+ public:
+  /// The spectral axes of the box FFT solver of (I - beta eta L) for component c (unmasked box),
+  /// or nothing where an open face is normal to c or the normal axis has fewer than 2 cells.
+  static std::optional<std::array<SpectralAxis, 3>> box_helmholtz_axes(const FaceLayout& L, int c) {
     std::array<SpectralAxis, 3> sp;
     for (int a = 0; a < 3; ++a) {
       const double h = L.h(a);
@@ -219,7 +226,7 @@ class MomentumSolver {
       const bool open_lo = L.open(a, 0);
       const bool open_hi = L.open(a, 1);
       if (a == c) {
-        if (open_lo || open_hi || L.n(a) < 2) return;  // outflow normal faces: CG handles them
+        if (open_lo || open_hi || L.n(a) < 2) return std::nullopt;  // outflow normal faces: CG handles them
         sp[a] = SpectralAxis::vertex_dirichlet(L.n(a), h);
       } else {
         // Tangential: prescribed value (mirror ghost) = Dirichlet; zero gradient = Neumann.
@@ -229,9 +236,10 @@ class MomentumSolver {
         sp[a] = SpectralAxis::cell_centred(L.n(a), h, kind);
       }
     }
-    helmholtz_[c].emplace(std::move(sp), planning);
+    return sp;
   }
 
+ private:
   CgParams cg_;
   std::array<std::optional<FftPoissonSolver>, 3> helmholtz_;
   std::array<std::vector<Index>, 3> unknowns_;  // CG components only: the fluid unknowns

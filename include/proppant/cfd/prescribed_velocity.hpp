@@ -28,10 +28,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "proppant/cfd/detail/prescribed_preconditioner.hpp"
 #include "proppant/cfd/detail/prescribed_rows.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/ghosts.hpp"
@@ -57,6 +60,13 @@ enum class PrescribedWeighting { blend, stencil };
 /// Faces with a prescribed velocity, per velocity component.
 struct PrescribedVelocity {
   PrescribedWeighting weighting = PrescribedWeighting::blend;  ///< how weights enter the rows
+  /// The solve's preconditioner: Jacobi, or the box FFT solve (detail/prescribed_preconditioner.hpp)
+  /// where beta eta / h_min^2 (half the viscous number nu dt / h_min^2 of Crank-Nicolson) exceeds
+  /// this, for a constant viscosity on an unmasked box whose FFT solver exists. Measured on one
+  /// sphere at 16 cells/D (docs/performance.md): 1.8-5.9x fewer iterations over viscous numbers
+  /// 4e-4 - 40, but 1.2-3.4x the CPU time (an FFT solve costs about eight operator applications),
+  /// hence never by default (infinity). >= 0.
+  double fft_preconditioner_above = std::numeric_limits<double>::infinity();
   struct Entry {
     Index face;       ///< linear face index (Field3 storage index of component c)
     double weight;    ///< f in (0, 1]: the covered fraction of the face's control volume
@@ -101,6 +111,10 @@ class PrescribedSolve {
   void set(const FaceLayout& L, const PrescribedVelocity& pv) {
     const auto n = static_cast<std::size_t>(L.storage_size());
     weighting_ = pv.weighting;
+    if (!(pv.fft_preconditioner_above >= 0.0))
+      throw_invalid("IncompressibleFlow::set_prescribed_velocity", "fft_preconditioner_above",
+                    pv.fft_preconditioner_above, "[0, inf]");
+    fft_above_ = pv.fft_preconditioner_above;
     for (int c = 0; c < 3; ++c) {
       auto& m = merged_[c];
       m.face.clear();
@@ -221,7 +235,18 @@ class PrescribedSolve {
     CgResult res;
     if (rows) {
       const detail::RowPenalisedHelmholtz op{&L, &ghosts, &runs_, n, &work, &kappa_, c, beta, eta, t};
-      res = conjugate_gradient(op, b_, x_, cg, jacobi);
+      FftPoissonSolver* box = fft_preconditioned(L, beta * eta) ? box_solver(L, c) : nullptr;
+      if (box) {
+        fixed_.clear();
+        for (std::size_t s = 0; s < m.face.size(); ++s)
+          if (m.weight[s] >= 1.0) fixed_.push_back(m.face[s]);
+        const detail::ScaledBoxPreconditioner pre{
+            {{&L, box, c}, &idx_, &work, beta * eta}, &kappa_, &diag_, &fixed_, &masked_r_};
+        res = conjugate_gradient(op, b_, x_, cg, pre);
+      } else {
+        res = conjugate_gradient(op, b_, x_, cg, jacobi);
+      }
+      last_preconditioner_[c] = box ? 1 : 0;
     } else {
       const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
       res = conjugate_gradient(op, b_, x_, cg, jacobi);
@@ -269,7 +294,39 @@ class PrescribedSolve {
     return res.iterations;
   }
 
+  /// Whether the last solve of component c used the box-FFT preconditioner
+  /// (detail/prescribed_preconditioner.hpp) instead of Jacobi.
+  bool fft_preconditioned_last(int c) const { return last_preconditioner_[c] != 0; }
+
  private:
+  bool fft_preconditioned(const FaceLayout& L, double shift) const {
+    return shift / (L.h_min() * L.h_min()) > fft_above_;
+  }
+  // The box FFT solver of component c, made on first use (nullptr where the box has none).
+  FftPoissonSolver* box_solver(const FaceLayout& L, int c) {
+    auto& b = box_[c];
+    if (!b.tried) {
+      b.tried = true;
+      if (auto sp = MomentumSolver::box_helmholtz_axes(L, c))
+        b.solver = std::make_unique<FftPoissonSolver>(std::move(*sp));
+    }
+    return b.solver.get();
+  }
+  // A lazily made solver that a copy of the engine makes again (FFTW plans are not copied).
+  struct LazyBox {
+    bool tried = false;
+    std::unique_ptr<FftPoissonSolver> solver;
+    LazyBox() = default;
+    LazyBox(const LazyBox&) {}
+    LazyBox& operator=(const LazyBox&) {
+      tried = false;
+      solver.reset();
+      return *this;
+    }
+    LazyBox(LazyBox&&) noexcept = default;
+    LazyBox& operator=(LazyBox&&) noexcept = default;
+  };
+
   // Whether the solve runs by rows: a constant implicit viscosity (stencil::diffusion with one
   // eta) on an unmasked layout.
   template <class Viscosity>
@@ -293,6 +350,11 @@ class PrescribedSolve {
   std::vector<double> kappa_full_, up_, lap_;
   std::vector<Index> idx_;
   std::vector<detail::UnknownRun> runs_;
+  std::vector<Index> fixed_;
+  std::array<LazyBox, 3> box_;
+  std::array<int, 3> last_preconditioner_{0, 0, 0};
+  double fft_above_ = std::numeric_limits<double>::infinity();
+  VecX masked_r_;
   VecX b_, x_, diag_, kappa_;
 };
 

@@ -47,6 +47,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -88,6 +89,12 @@ struct FictitiousDomainParams {
   /// leak: array drag K 1.07 / 1.67 / 1.89 with 1 / 4 / 16 passes at nu dt/a^2 = 0.21
   /// (docs/coupling.md).
   int constraint_iterations = 1;
+  /// in_solve only: the momentum solve's preconditioner, Jacobi or, where beta eta / h_min^2
+  /// exceeds this, the box FFT solve (cfd::PrescribedVelocity::fft_preconditioner_above; the
+  /// answer agrees to the solver tolerance). Measured on one sphere at 16 cells/D: fewer
+  /// iterations, more CPU time at every viscous number tried (docs/performance.md), hence off
+  /// (infinity) by default. [0, inf].
+  double fft_preconditioner_above = std::numeric_limits<double>::infinity();
 };
 
 template <RotationMode Rotation>
@@ -102,6 +109,9 @@ struct FictitiousDomain final {
     require_in_range("FictitiousDomain", "fraction.subdivision_levels", params_.fraction.subdivision_levels,
                      0, 8);
     require_in_range("FictitiousDomain", "constraint_iterations", params_.constraint_iterations, 1, 1000);
+    if (!(params_.fft_preconditioner_above >= 0.0))
+      throw_invalid("FictitiousDomain", "fft_preconditioner_above", params_.fft_preconditioner_above,
+                    "[0, inf]");
   }
   const Params& params() const { return params_; }
 
@@ -223,6 +233,7 @@ struct FictitiousDomain final {
   template <class Flow>
   void step_imposed_in_solve(Flow& flow, const dem::ParticleSet& p, double dt) {
     prescribed_.clear();
+    prescribed_.fft_preconditioner_above = params_.fft_preconditioner_above;
     const std::size_t n = covers_.size();
     const bool stencil = params_.weighting == FdWeighting::interface_stencil;
     prescribed_.weighting = stencil ? cfd::PrescribedWeighting::stencil : cfd::PrescribedWeighting::blend;
