@@ -230,8 +230,9 @@ class PrescribedSolve {
         set_row(k, q, visc.diffusion(L, c, work, q), visc.diffusion_diagonal(L, c, q));
       }
     }
-    work.fill(0.0);  // the operator's scratch
-    const JacobiPreconditioner jacobi(diag_);
+    work.fill(0.0);                                   // the operator's scratch
+    jacobi_.inverse_diagonal = diag_.cwiseInverse();  // kept: no fresh pages per solve
+    const JacobiPreconditioner& jacobi = jacobi_;
     CgResult res;
     if (rows) {
       const detail::RowPenalisedHelmholtz op{&L, &ghosts, &runs_, n, &work, &kappa_, c, beta, eta, t};
@@ -242,14 +243,14 @@ class PrescribedSolve {
           if (m.weight[s] >= 1.0) fixed_.push_back(m.face[s]);
         const detail::ScaledBoxPreconditioner pre{
             {{&L, box, c}, &idx_, &work, beta * eta}, &kappa_, &diag_, &fixed_, &masked_r_};
-        res = conjugate_gradient(op, b_, x_, cg, pre);
+        res = conjugate_gradient(op, b_, x_, cg, pre, cg_work_);
       } else {
-        res = conjugate_gradient(op, b_, x_, cg, jacobi);
+        res = conjugate_gradient(op, b_, x_, cg, jacobi, cg_work_);
       }
       last_preconditioner_[c] = box ? 1 : 0;
     } else {
       const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
-      res = conjugate_gradient(op, b_, x_, cg, jacobi);
+      res = conjugate_gradient(op, b_, x_, cg, jacobi, cg_work_);
     }
     if (!res.converged) {
       std::ostringstream who;
@@ -355,6 +356,8 @@ class PrescribedSolve {
   std::array<int, 3> last_preconditioner_{0, 0, 0};
   double fft_above_ = std::numeric_limits<double>::infinity();
   VecX masked_r_;
+  JacobiPreconditioner jacobi_{VecX()};
+  CgWorkspace cg_work_;
   VecX b_, x_, diag_, kappa_;
 };
 

@@ -33,10 +33,29 @@ struct CgResult {
   double relative_residual = 0.0;  ///< ||r|| / ||b|| at exit (recursive residual)
 };
 
+/// The work vectors of conjugate_gradient. A caller that solves large systems repeatedly keeps
+/// one: four fresh vectors per solve are fresh pages, and on a 48^3 flow their page faults cost
+/// more CPU time than the iterations (docs/performance.md, coupling section).
+struct CgWorkspace {
+  VecX r, z, p, q;
+};
+
+/// Solve A x = b with the caller's work vectors (the same arithmetic as without).
+template <LinearOperator Op, Preconditioner Pre>
+CgResult conjugate_gradient(const Op& A, const VecX& b, VecX& x, const CgParams& params, const Pre& M,
+                            CgWorkspace& work);
+
 /// Solve A x = b; x holds the initial guess on entry (resized to zero if its size is wrong).
 template <LinearOperator Op, Preconditioner Pre = IdentityPreconditioner>
 CgResult conjugate_gradient(const Op& A, const VecX& b, VecX& x, const CgParams& params = {},
                             const Pre& M = {}) {
+  CgWorkspace work;
+  return conjugate_gradient(A, b, x, params, M, work);
+}
+
+template <LinearOperator Op, Preconditioner Pre>
+CgResult conjugate_gradient(const Op& A, const VecX& b, VecX& x, const CgParams& params, const Pre& M,
+                            CgWorkspace& work) {
   require_positive("conjugate_gradient", "relative_tolerance", params.relative_tolerance);
   require_in_range("conjugate_gradient", "max_iterations", params.max_iterations, 1, 1e9);
   const Index n = A.size();
@@ -51,7 +70,11 @@ CgResult conjugate_gradient(const Op& A, const VecX& b, VecX& x, const CgParams&
     res.converged = true;
     return res;
   }
-  VecX r(n), z(n), p(n), q(n);
+  VecX &r = work.r, &z = work.z, &p = work.p, &q = work.q;
+  r.resize(n);
+  z.resize(n);
+  p.resize(n);
+  q.resize(n);
   A.apply(x, q);
   r = b - q;
   double rnorm = r.norm();
