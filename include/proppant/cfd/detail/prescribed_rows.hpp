@@ -9,8 +9,8 @@
 /// (the per-axis sum in the same order, then eta times it, then beta times that): the result is
 /// bitwise that of the generic path, so a step gives the same numbers; the unknowns are walked
 /// in for_active order (rows along x, y, then z), which is the order of the packed vectors.
-/// Measured: one application on the 48^3 one-sphere case costs 2.3e6 instructions instead of
-/// 8.9e6 (docs/performance.md, coupling section).
+/// Measured on the one-sphere 48^3 fictitious-domain step: the prescribed solve 2.53e8 -> 1.45e8
+/// instructions (docs/performance.md, coupling section).
 
 #include <cstddef>
 #include <vector>
