@@ -28,10 +28,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "proppant/cfd/detail/prescribed_preconditioner.hpp"
+#include "proppant/cfd/detail/prescribed_rows.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/ghosts.hpp"
 #include "proppant/cfd/momentum_solve.hpp"
@@ -56,6 +60,13 @@ enum class PrescribedWeighting { blend, stencil };
 /// Faces with a prescribed velocity, per velocity component.
 struct PrescribedVelocity {
   PrescribedWeighting weighting = PrescribedWeighting::blend;  ///< how weights enter the rows
+  /// The solve's preconditioner: Jacobi, or the box FFT solve (detail/prescribed_preconditioner.hpp)
+  /// where beta eta / h_min^2 (half the viscous number nu dt / h_min^2 of Crank-Nicolson) exceeds
+  /// this, for a constant viscosity on an unmasked box whose FFT solver exists. Measured on one
+  /// sphere at 16 cells/D (docs/performance.md): 1.8-5.9x fewer iterations over viscous numbers
+  /// 4e-4 - 40, but 1.2-3.4x the CPU time (an FFT solve costs about eight operator applications),
+  /// hence never by default (infinity). >= 0.
+  double fft_preconditioner_above = std::numeric_limits<double>::infinity();
   struct Entry {
     Index face;       ///< linear face index (Field3 storage index of component c)
     double weight;    ///< f in (0, 1]: the covered fraction of the face's control volume
@@ -100,6 +111,10 @@ class PrescribedSolve {
   void set(const FaceLayout& L, const PrescribedVelocity& pv) {
     const auto n = static_cast<std::size_t>(L.storage_size());
     weighting_ = pv.weighting;
+    if (!(pv.fft_preconditioner_above >= 0.0))
+      throw_invalid("IncompressibleFlow::set_prescribed_velocity", "fft_preconditioner_above",
+                    pv.fft_preconditioner_above, "[0, inf]");
+    fft_above_ = pv.fft_preconditioner_above;
     for (int c = 0; c < 3; ++c) {
       auto& m = merged_[c];
       m.face.clear();
@@ -187,20 +202,56 @@ class PrescribedSolve {
     x_.resize(n);
     diag_.resize(n);
     kappa_.resize(n);
-    for (Index k = 0; k < n; ++k) {
-      const Index q = idx_[static_cast<std::size_t>(k)];
-      const double a = 1.0 - beta * visc.diffusion_diagonal(L, c, q);  // diagonal of I - beta D
+    // A constant implicit viscosity on an unmasked layout is evaluated by runs of contiguous
+    // unknowns, bitwise the same (detail/prescribed_rows.hpp); its diagonal is one number.
+    const bool rows = by_rows(L, visc);
+    const double eta = rows ? visc.implicit_eta() : 0.0;
+    const double diag_rows = rows && n > 0 ? visc.diffusion_diagonal(L, c, idx_[0]) : 0.0;
+    auto set_row = [&](Index k, Index q, double diffusion_of_work, double diagonal) {
+      const double a = 1.0 - beta * diagonal;  // diagonal of I - beta D
       const double kap = kappa_full_[static_cast<std::size_t>(q)] *
                          (weighting_ == PrescribedWeighting::blend ? 2.0 * a - 1.0 : (a - 1.0) / 3.0);
-      b_[k] = rhs[q] + beta * visc.diffusion(L, c, work, q) + kap * up_[static_cast<std::size_t>(q)];
+      b_[k] = rhs[q] + beta * diffusion_of_work + kap * up_[static_cast<std::size_t>(q)];
       x_[k] = x[q];
       kappa_[k] = kap;
       diag_[k] = a + kap;
+    };
+    if (rows) {
+      detail::unknown_runs(idx_, runs_);
+      lap_.resize(static_cast<std::size_t>(L.n(0)) + 1);
+      for (const detail::UnknownRun& r : runs_) {
+        stencil::laplacian_row(L, work, r.q0, r.len, lap_.data());
+        for (Index i = 0; i < r.len; ++i)
+          set_row(r.k0 + i, r.q0 + i, eta * lap_[static_cast<std::size_t>(i)], diag_rows);
+      }
+    } else {
+      for (Index k = 0; k < n; ++k) {
+        const Index q = idx_[static_cast<std::size_t>(k)];
+        set_row(k, q, visc.diffusion(L, c, work, q), visc.diffusion_diagonal(L, c, q));
+      }
     }
-    work.fill(0.0);  // the operator's scratch
-    const JacobiPreconditioner jacobi(diag_);
-    const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
-    const CgResult res = conjugate_gradient(op, b_, x_, cg, jacobi);
+    work.fill(0.0);                                   // the operator's scratch
+    jacobi_.inverse_diagonal = diag_.cwiseInverse();  // kept: no fresh pages per solve
+    const JacobiPreconditioner& jacobi = jacobi_;
+    CgResult res;
+    if (rows) {
+      const detail::RowPenalisedHelmholtz op{&L, &ghosts, &runs_, n, &work, &kappa_, c, beta, eta, t};
+      FftPoissonSolver* box = fft_preconditioned(L, beta * eta) ? box_solver(L, c) : nullptr;
+      if (box) {
+        fixed_.clear();
+        for (std::size_t s = 0; s < m.face.size(); ++s)
+          if (m.weight[s] >= 1.0) fixed_.push_back(m.face[s]);
+        const detail::ScaledBoxPreconditioner pre{
+            {{&L, box, c}, &idx_, &work, beta * eta}, &kappa_, &diag_, &fixed_, &masked_r_};
+        res = conjugate_gradient(op, b_, x_, cg, pre, cg_work_);
+      } else {
+        res = conjugate_gradient(op, b_, x_, cg, jacobi, cg_work_);
+      }
+      last_preconditioner_[c] = box ? 1 : 0;
+    } else {
+      const detail::PenalisedHelmholtz<Viscosity> op{{&L, &ghosts, &visc, &idx_, &work, c, beta, t}, &kappa_};
+      res = conjugate_gradient(op, b_, x_, cg, jacobi, cg_work_);
+    }
     if (!res.converged) {
       std::ostringstream who;
       who << "IncompressibleFlow: Crank-Nicolson solve with prescribed velocity, component " << c
@@ -221,10 +272,20 @@ class PrescribedSolve {
       kappa_full_[static_cast<std::size_t>(q)] = -2.0;  // marks a prescribed face
       w_all += m.weight[s];
     }
-    L.for_active(c, [&](Index q) {
-      if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
-        r_free += x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
-    });
+    if (rows) {
+      detail::for_laplacian_rows(L, c, x, lap_, [&](Index q0, Index len, const double* lap) {
+        for (Index i = 0; i < len; ++i) {
+          const Index q = q0 + i;
+          if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
+            r_free += x[q] - beta * (eta * lap[i]) - rhs[q];
+        }
+      });
+    } else {
+      L.for_active(c, [&](Index q) {
+        if (kappa_full_[static_cast<std::size_t>(q)] > -2.0)
+          r_free += x[q] - beta * visc.diffusion(L, c, x, q) - rhs[q];
+      });
+    }
     const auto& slot = entry_slot_[c];
     for (std::size_t e = 0; e < slot.size(); ++e) {
       if (slot[e] < 0) continue;
@@ -234,7 +295,49 @@ class PrescribedSolve {
     return res.iterations;
   }
 
+  /// Whether the last solve of component c used the box-FFT preconditioner
+  /// (detail/prescribed_preconditioner.hpp) instead of Jacobi.
+  bool fft_preconditioned_last(int c) const { return last_preconditioner_[c] != 0; }
+
  private:
+  bool fft_preconditioned(const FaceLayout& L, double shift) const {
+    return shift / (L.h_min() * L.h_min()) > fft_above_;
+  }
+  // The box FFT solver of component c, made on first use (nullptr where the box has none).
+  FftPoissonSolver* box_solver(const FaceLayout& L, int c) {
+    auto& b = box_[c];
+    if (!b.tried) {
+      b.tried = true;
+      if (auto sp = MomentumSolver::box_helmholtz_axes(L, c))
+        b.solver = std::make_unique<FftPoissonSolver>(std::move(*sp));
+    }
+    return b.solver.get();
+  }
+  // A lazily made solver that a copy of the engine makes again (FFTW plans are not copied).
+  struct LazyBox {
+    bool tried = false;
+    std::unique_ptr<FftPoissonSolver> solver;
+    LazyBox() = default;
+    LazyBox(const LazyBox&) {}
+    LazyBox& operator=(const LazyBox&) {
+      tried = false;
+      solver.reset();
+      return *this;
+    }
+    LazyBox(LazyBox&&) noexcept = default;
+    LazyBox& operator=(LazyBox&&) noexcept = default;
+  };
+
+  // Whether the solve runs by rows: a constant implicit viscosity (stencil::diffusion with one
+  // eta) on an unmasked layout.
+  template <class Viscosity>
+  static bool by_rows(const FaceLayout& L, const Viscosity& visc) {
+    if constexpr (requires { visc.implicit_is_constant() && visc.implicit_eta() > 0.0; })
+      return !L.masked() && visc.implicit_is_constant();
+    else
+      return false;
+  }
+
   struct Merged {
     std::vector<Index> face;
     std::vector<double> weight, velocity;
@@ -245,8 +348,16 @@ class PrescribedSolve {
   std::array<std::vector<int>, 3> entry_slot_;
   std::array<std::vector<double>, 3> entry_weight_, sum_weight_, impulse_;
   std::vector<int> slot_of_;
-  std::vector<double> kappa_full_, up_;
+  std::vector<double> kappa_full_, up_, lap_;
   std::vector<Index> idx_;
+  std::vector<detail::UnknownRun> runs_;
+  std::vector<Index> fixed_;
+  std::array<LazyBox, 3> box_;
+  std::array<int, 3> last_preconditioner_{0, 0, 0};
+  double fft_above_ = std::numeric_limits<double>::infinity();
+  VecX masked_r_;
+  JacobiPreconditioner jacobi_{VecX()};
+  CgWorkspace cg_work_;
   VecX b_, x_, diag_, kappa_;
 };
 
