@@ -1,23 +1,16 @@
 """Example 07 figures: one PNG per figure CSV present in the output folder (chapter 3)."""
-import csv
 import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from plot_common import plt, read_rows  # noqa: E402
 
 out = sys.argv[1]
 
 
 def rows(name):
-    path = os.path.join(out, name)
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    return read_rows(os.path.join(out, name))
 
 
 def save(fig, name):

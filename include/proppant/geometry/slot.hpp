@@ -192,13 +192,8 @@ class Slot {
     return p;
   }
   static cfd::MacGrid make_grid(const Params& p) {
-    const double d = p.particle_diameter, w = d / p.diameter_over_width;
-    const Index ny = detail::cells_along(p.cells_per_diameter * w / d, 1.0);
-    const double h = w / static_cast<double>(ny);
-    const Index nx = detail::cells_along(p.length_diameters * d, h);
-    const Index nz = detail::cells_along(p.height_diameters * d, h);
-    return cfd::MacGrid({nx, ny, nz}, Vec3(static_cast<double>(nx) * h, w, static_cast<double>(nz) * h),
-                        p.origin);
+    return detail::gap_grid(p.particle_diameter, p.diameter_over_width, p.cells_per_diameter,
+                            p.length_diameters, p.height_diameters, p.origin);
   }
   std::pair<Vec3, Vec3> dem_box() const {
     Vec3 lo = params_.origin, hi = params_.origin + lengths_;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "proppant/cfd/mac_grid.hpp"
 #include "proppant/core/error.hpp"
 #include "proppant/core/types.hpp"
 #include "proppant/dem/seeding.hpp"
@@ -25,6 +26,20 @@ namespace detail {
 /// Cells along a length L with spacing h: round(L / h), at least 1.
 inline Index cells_along(double length, double h) {
   return std::max<Index>(1, static_cast<Index>(std::llround(length / h)));
+}
+
+/// The cubic-cell grid of a gap of width w = d / (d/W) along y: round(N W / d) cells across it
+/// (N cells per diameter), the same spacing along x and z over the lengths in diameters, the
+/// box's low corner at origin (Slot and SettlingColumn).
+inline cfd::MacGrid gap_grid(double diameter, double diameter_over_width, int cells_per_diameter,
+                             double length_diameters, double height_diameters, const Vec3& origin) {
+  const double d = diameter, w = d / diameter_over_width;
+  const Index ny = cells_along(cells_per_diameter * w / d, 1.0);
+  const double h = w / static_cast<double>(ny);
+  const Index nx = cells_along(length_diameters * d, h);
+  const Index nz = cells_along(height_diameters * d, h);
+  return cfd::MacGrid({nx, ny, nz}, Vec3(static_cast<double>(nx) * h, w, static_cast<double>(nz) * h),
+                      origin);
 }
 
 /// The checks every study geometry shares: the particle, the resolution and the concentration.
