@@ -78,6 +78,11 @@ int main(int argc, char** argv) {
     FD s = make_case<FD>(slot);
     const int rc = run([&] { s.step(); }, steps, c.c_str());
     if (argc > 3) dump(s, argv[3]);
+    std::printf("%s: momentum CG iterations in the last step %d (3 components)\n", c.c_str(),
+                s.flow().last_step().momentum_iterations);
+    const Vec3 f = s.dem().particles().external_force[0], t = s.dem().particles().external_torque[0];
+    std::printf("%s: particle 0 force %.17g %.17g %.17g N, torque %.17g %.17g %.17g N m\n", c.c_str(), f.x(),
+                f.y(), f.z(), t.x(), t.y(), t.z());
     return rc;
   }
   std::fprintf(stderr, "unknown case '%s'\n", c.c_str());

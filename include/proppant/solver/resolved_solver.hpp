@@ -75,7 +75,8 @@ struct ResolvedSolverParams {
   typename dem::Simulation<L>::Params dem{};    ///< DEM engine (its time_step is dt_DEM)
   typename C::Params coupling{};                ///< coupling scheme
   coupling::CouplingIntervalParams interval{};  ///< DEM sub-steps per fluid step
-  coupling::LubricationParams lubrication{};    ///< sub-grid lubrication (on by default)
+  coupling::LubricationParams lubrication =
+      coupling::calibrated_lubrication<C>();  ///< sub-grid lubrication (on)
 };
 
 /// Reached only when a role check fails: the static_asserts say what went wrong.
@@ -238,19 +239,21 @@ class ResolvedSolver<R, L, C, G, T> {
     const std::size_t n = P.position.size();
     const double rho = flow_.params().density;
     const Vec3 g = dem_.params().gravity;
-    const double mu = flow_.fluid().viscosity(0.0);
     for (std::size_t i = 0; i < n; ++i) {
       const double r = P.radius[i];
       P.external_force[i] -= rho * (4.0 / 3.0 * pi * r * r * r) * g;
     }
     if (lubrication_.enabled()) {
       const auto& dom = dem_.domain();
-      const double reach = lubrication_.cutoff_gap();
+      const double reach = lubrication_.cutoff_gap(
+          P.radius.empty() ? 0.0 : *std::max_element(P.radius.begin(), P.radius.end()));
       solver::detail::for_lubrication_pairs(
           P.position, P.radius, dom, reach, pairs_, [&](std::size_t i, std::size_t j, const Vec3& sep) {
-            const Vec3 f =
-                lubrication_.held_pair_force(mu, P.radius[i], P.radius[j], sep, P.velocity[i], P.velocity[j],
-                                             P.inverse_mass[i], P.inverse_mass[j], hold);
+            const double ri = P.radius[i], rj = P.radius[j];
+            const double mu = film_viscosity(P.velocity[i] - P.velocity[j], sep.norm() - ri - rj,
+                                             2.0 * ri * rj / (ri + rj));
+            const Vec3 f = lubrication_.held_pair_force(mu, ri, rj, sep, P.velocity[i], P.velocity[j],
+                                                        P.inverse_mass[i], P.inverse_mass[j], hold);
             P.external_force[i] += f;
             P.external_force[j] -= f;
           });
@@ -258,10 +261,19 @@ class ResolvedSolver<R, L, C, G, T> {
         for (const auto& w : walls_) {
           const dem::WallTouch t =
               std::visit([&](const auto& wall) { return wall.closest(P.position[i]); }, w);
-          P.external_force[i] += lubrication_.held_wall_force(
-              mu, P.radius[i], t.distance - P.radius[i], t.normal, P.velocity[i], P.inverse_mass[i], hold);
+          const double gap = t.distance - P.radius[i];
+          if (!(gap > 0.0) || gap >= reach) continue;
+          const double mu = film_viscosity(P.velocity[i], gap, P.radius[i]);
+          P.external_force[i] += lubrication_.held_wall_force(mu, P.radius[i], gap, t.normal, P.velocity[i],
+                                                              P.inverse_mass[i], hold);
         }
     }
+  }
+
+  /// The lubrication film's viscosity (solver/detail/lubrication_pairs.hpp: at |v_rel| / gap).
+  double film_viscosity(const Vec3& relative_velocity, double gap, double a_star) const {
+    return solver::detail::film_viscosity(flow_.fluid(), relative_velocity, gap, a_star,
+                                          lubrication_.params().min_gap_fraction);
   }
 
   friend struct solver::detail::SolverCheckpoint;
