@@ -3,15 +3,21 @@
 /// Box-face boundary conditions of the flow engine: the conditions of the dissertation's
 /// sections 3.2.2, 3.4.2, 3.3.2 (porous walls), 4.2.1 and 6.2.1, one per box face.
 ///
-/// | condition         | normal velocity          | tangential velocity | pressure          | source |
-/// |-------------------|--------------------------|---------------------|-------------------|--------|
-/// | Periodic          | periodic                 | periodic            | periodic          | 3.2.2
-/// (top/bottom) | | NoSlipWall        | 0                        | 0                   | dp/dn = 0         |
-/// (3.3), (4.7) | | MovingWall        | 0                        | wall velocity       | dp/dn = 0         |
-/// lid-driven cavity | | Inflow            | prescribed u(x, t)       | prescribed          | dp/dn = 0 |
-/// (3.1)/(6.1), (3.11) | | Outflow           | du/dn = 0                | du/dn = 0           | p = 0 | (3.4)
-/// | | PorousWall        | leak a, leaving          | 0                   | dp/dn = 0         | (3.9) | |
-/// ConstantPressure  | du/dn = 0                | du/dn = 0           | p = value         | (4.8) |
+/// | condition        | normal velocity      | tangential velocity | pressure   | source              |
+/// |------------------|----------------------|---------------------|------------|---------------------|
+/// | Periodic         | periodic             | periodic            | periodic   | 3.2.2 (top/bottom)  |
+/// | NoSlipWall       | 0                    | 0                   | dp/dn = 0  | (3.3), (4.7)        |
+/// | MovingWall       | 0                    | wall velocity       | dp/dn = 0  | lid-driven cavity   |
+/// | Inflow           | prescribed u(x, t)   | prescribed          | dp/dn = 0  | (3.1)/(6.1), (3.11) |
+/// | Outflow          | du/dn = 0            | du/dn = 0           | p = 0      | (3.4)               |
+/// | PorousWall       | leak a, leaving      | 0                   | dp/dn = 0  | (3.9)               |
+/// | ConstantPressure | du/dn = 0            | du/dn = 0           | p = value  | (4.8)               |
+/// | VelocityOutlet   | prescribed u_n(x, t) | du/dn = 0           | dp/dn = 0  | 6.2.1 (outlet 1)    |
+///
+/// VelocityOutlet is an outlet whose flux is fixed (the flow split of the branched slot, 6.2.1:
+/// outlet 1 carries exactly (1 - beta) of the inflow) but whose tangential velocity leaves with
+/// the flow: a disturbance convected to it (a particle wake) passes through, where an Inflow
+/// face (u_t = 0 by mirror ghosts) reflects it.
 ///
 /// Discrepancies: (4.7) and (4.8) print d/dx for faces normal to y and z; the intended derivative
 /// is the face-normal one, d/dn, which is what is implemented. (3.9) prints u_y|y=0 = -a and
@@ -58,13 +64,21 @@ struct Outflow {};
 struct PorousWall {
   double leak_velocity = 0.0;  ///< a [m/s], > 0 leaves the domain
 };
+/// Outlet with a prescribed normal velocity and zero-gradient (Neumann) tangential velocity:
+/// the flux through the face is exactly that of the velocity function, and what the flow carries
+/// along the face (a wake, a vortex) leaves instead of being reflected.
+struct VelocityOutlet {
+  /// [m/s] at face point [m], time [s]; only the face-normal component is used
+  std::function<Vec3(const Vec3& position, double time)> velocity;
+};
 /// Open face at constant pressure with zero-gradient velocity (4.8).
 struct ConstantPressure {
   double pressure = 0.0;  ///< p on the face [Pa]
 };
 
-using FaceCondition =
-    std::variant<Periodic, NoSlipWall, MovingWall, Inflow, Outflow, PorousWall, ConstantPressure>;
+// New kinds go at the end: checkpoint digests hash the variant index (detail/flow_checkpoint.hpp).
+using FaceCondition = std::variant<Periodic, NoSlipWall, MovingWall, Inflow, Outflow, PorousWall,
+                                   ConstantPressure, VelocityOutlet>;
 
 /// How the pressure (and the projection potential) behaves at a face.
 enum class PressureCondition { periodic, neumann, dirichlet };
@@ -99,8 +113,15 @@ class BoxBoundary {
     return PressureCondition::neumann;
   }
 
+  /// Whether face (a, s) keeps a zero-gradient tangential velocity (Outflow, ConstantPressure,
+  /// VelocityOutlet).
+  bool zero_gradient_tangential(int axis, int side) const {
+    return pressure_condition(axis, side) == PressureCondition::dirichlet ||
+           std::holds_alternative<VelocityOutlet>(at(axis, side));
+  }
+
   /// Throws InvalidParameter when a periodic face lacks its partner, a moving wall moves through
-  /// itself, an inflow has no velocity function or a value is not finite.
+  /// itself, an inflow or velocity outlet has no velocity function or a value is not finite.
   void validate() const {
     for (int a = 0; a < 3; ++a) {
       const bool p0 = std::holds_alternative<Periodic>(at(a, 0));
@@ -124,6 +145,10 @@ class BoxBoundary {
         } else if (const auto* in = std::get_if<Inflow>(&c)) {
           if (!in->velocity)
             throw InvalidParameter(std::string("BoxBoundary: Inflow on face ") + face_name(f) +
+                                   " has no velocity function");
+        } else if (const auto* vo = std::get_if<VelocityOutlet>(&c)) {
+          if (!vo->velocity)
+            throw InvalidParameter(std::string("BoxBoundary: VelocityOutlet on face ") + face_name(f) +
                                    " has no velocity function");
         } else if (const auto* pw = std::get_if<PorousWall>(&c)) {
           require_finite("BoxBoundary", "PorousWall.leak_velocity", pw->leak_velocity);

@@ -51,7 +51,10 @@ class FaceLayout {
     for (int a = 0; a < 3; ++a) {
       n_[a] = grid.cells(a);
       periodic_[a] = bc.periodic(a);
-      for (int s = 0; s < 2; ++s) pressure_[a][s] = bc.pressure_condition(a, s);
+      for (int s = 0; s < 2; ++s) {
+        pressure_[a][s] = bc.pressure_condition(a, s);
+        neumann_tangential_[a][s] = bc.zero_gradient_tangential(a, s);
+      }
     }
     for (int c = 0; c < 3; ++c)
       flag_[c] = Field3<std::uint8_t>(n_[0] + 1, n_[1] + 1, n_[2] + 1, 1, FaceFlag::fixed);
@@ -74,6 +77,12 @@ class FaceLayout {
   PressureCondition pressure_condition(int a, int s) const { return pressure_[a][s]; }
   /// An open (Outflow, ConstantPressure) face: Dirichlet pressure.
   bool open(int a, int s) const { return pressure_[a][s] == PressureCondition::dirichlet; }
+  /// A face whose tangential velocity has zero gradient (open faces and VelocityOutlet): the
+  /// ghost rule of ghosts.hpp, the spectral axis of the direct momentum solvers
+  /// (momentum_solve.hpp) and what transported turbulence scalars see (zero gradient).
+  bool zero_gradient_tangential(int a, int s) const { return neumann_tangential_[a][s]; }
+  /// A VelocityOutlet face: prescribed normal velocity, zero-gradient tangential velocity.
+  bool velocity_outlet(int a, int s) const { return neumann_tangential_[a][s] && !open(a, s); }
   /// Storage stride along a.
   Index stride(int a) const { return stride_[a]; }
   /// Stencil offset along a (0 along a trivial axis).
@@ -218,6 +227,7 @@ class FaceLayout {
   std::array<Index, 3> n_{1, 1, 1};
   std::array<bool, 3> periodic_{};
   std::array<std::array<PressureCondition, 2>, 3> pressure_{};
+  std::array<std::array<bool, 2>, 3> neumann_tangential_{};
   std::array<Field3<std::uint8_t>, 3> flag_;
   std::vector<std::uint8_t> cell_solid_;
   std::array<std::vector<std::uint8_t>, 3> solid_face_;  // 1: flagged by the mask

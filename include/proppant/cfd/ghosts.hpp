@@ -9,7 +9,7 @@
 ///     leak), or du/dn = 0 on an open face; the beyond-boundary ghost (read only by diagnostics)
 ///     is extrapolated linearly;
 ///   - velocity tangential to a face: mirror ghost 2 w - u (wall value w half-way), or zero
-///     gradient on an open face;
+///     gradient on an open face and on a VelocityOutlet (whose normal velocity is prescribed);
 ///   - cell fields (pressure, potential): Neumann mirror, or Dirichlet 2 p0 - p on open faces.
 ///
 /// Why a runtime variant (BoxBoundary) and not one compile-time type per face: the dispatch
@@ -34,6 +34,11 @@ inline Vec3 wall_velocity(const BoxBoundary& bc, int a, int s, const Vec3& x, do
   const auto& cond = bc.at(a, s);
   if (const auto* m = std::get_if<MovingWall>(&cond)) return m->velocity;
   if (const auto* in = std::get_if<Inflow>(&cond)) return in->velocity(x, t);
+  if (const auto* vo = std::get_if<VelocityOutlet>(&cond)) {
+    Vec3 v = Vec3::Zero();  // the normal component only: the tangential ones have zero gradient
+    v[a] = vo->velocity(x, t)[a];
+    return v;
+  }
   if (const auto* pw = std::get_if<PorousWall>(&cond)) {
     Vec3 v = Vec3::Zero();
     v[a] = s == 0 ? -pw->leak_velocity : pw->leak_velocity;
@@ -42,11 +47,19 @@ inline Vec3 wall_velocity(const BoxBoundary& bc, int a, int s, const Vec3& x, do
   return Vec3::Zero();
 }
 
-/// Whether face (a, s) prescribes a non-zero velocity value (moving wall, inflow, porous wall).
+/// Whether face (a, s) prescribes a velocity that varies over the face and in time (Inflow,
+/// VelocityOutlet).
+inline bool has_varying_value(const BoxBoundary& bc, int a, int s) {
+  const auto& cond = bc.at(a, s);
+  return std::holds_alternative<Inflow>(cond) || std::holds_alternative<VelocityOutlet>(cond);
+}
+
+/// Whether face (a, s) prescribes a non-zero velocity value (moving wall, inflow, porous wall,
+/// velocity outlet).
 inline bool has_dirichlet_value(const BoxBoundary& bc, int a, int s) {
   const auto& cond = bc.at(a, s);
-  return std::holds_alternative<MovingWall>(cond) || std::holds_alternative<Inflow>(cond) ||
-         std::holds_alternative<PorousWall>(cond);
+  return std::holds_alternative<MovingWall>(cond) || std::holds_alternative<PorousWall>(cond) ||
+         has_varying_value(bc, a, s);
 }
 
 /// Prescribed pressure of face (a, s) [Pa] (0 unless ConstantPressure).
@@ -65,10 +78,10 @@ class GhostFiller {
   /// The grid and the box-face conditions (read by transported turbulence closures).
   const MacGrid& grid() const { return grid_; }
   const BoxBoundary& boundary() const { return bc_; }
-  /// Whether a face prescribes a velocity that may vary in time (Inflow).
+  /// Whether a face prescribes a velocity that may vary in time (Inflow, VelocityOutlet).
   bool has_inflow() const {
     for (int f = 0; f < 6; ++f)
-      if (std::holds_alternative<Inflow>(bc_[static_cast<Face>(f)])) return true;
+      if (has_varying_value(bc_, f / 2, f % 2)) return true;
     return false;
   }
 
@@ -95,9 +108,10 @@ class GhostFiller {
       const Index sa = l_.stride(a);
       for (int s = 0; s < 2; ++s) {
         const bool open = l_.open(a, s);
+        const bool neumann_t = l_.zero_gradient_tangential(a, s);
         const bool valued = !homogeneous && has_dirichlet_value(bc_, a, s);
-        // Only an inflow varies over the face: the other values are taken once per face.
-        const bool varies = valued && std::holds_alternative<Inflow>(bc_.at(a, s));
+        // Only an inflow or outlet varies over the face: the other values are taken once per face.
+        const bool varies = valued && has_varying_value(bc_, a, s);
         const double w_face = valued && !varies ? wall_velocity(bc_, a, s, Vec3::Zero(), t)[c] : 0.0;
         // Loop over the face plane: the two other axes over their stored ranges.
         const int b = (a + 1) % 3, d = (a + 2) % 3;
@@ -123,7 +137,7 @@ class GhostFiller {
               idx[a] = s == 0 ? 0 : l_.n(a) - 1;
               const Index qi = l_.linear(idx[0], idx[1], idx[2]);
               const Index g = s == 0 ? qi - sa : qi + sa;
-              if (open) {
+              if (neumann_t) {
                 fld[g] = fld[qi];
               } else {
                 double w = w_face;

@@ -474,7 +474,7 @@ class IncompressibleFlow {
       bool d = layout_.trivial(c) && (steps_ == 0 || dormant_[c]) && !drive_.drives(c);
       for (int f = 0; f < 6 && d; ++f) {
         const auto& cond = bc_[static_cast<Face>(f)];
-        if (std::holds_alternative<Inflow>(cond)) d = false;
+        if (std::holds_alternative<Inflow>(cond) || std::holds_alternative<VelocityOutlet>(cond)) d = false;
         if (const auto* m = std::get_if<MovingWall>(&cond)) d = d && m->velocity[c] == 0.0;
       }
       if (d) {

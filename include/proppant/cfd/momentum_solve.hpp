@@ -216,13 +216,15 @@ class MomentumSolver {
         sp[a] = SpectralAxis::cell_centred(L.n(a), h, PoissonAxis::periodic);
         continue;
       }
-      const bool open_lo = L.open(a, 0);
-      const bool open_hi = L.open(a, 1);
       if (a == c) {
-        if (open_lo || open_hi || L.n(a) < 2) return;  // outflow normal faces: CG handles them
+        // Outflow normal faces: CG handles them (a VelocityOutlet's normal face is prescribed).
+        if (L.open(a, 0) || L.open(a, 1) || L.n(a) < 2) return;
         sp[a] = SpectralAxis::vertex_dirichlet(L.n(a), h);
       } else {
-        // Tangential: prescribed value (mirror ghost) = Dirichlet; zero gradient = Neumann.
+        // Tangential: prescribed value (mirror ghost) = Dirichlet; zero gradient (open faces,
+        // VelocityOutlet) = Neumann.
+        const bool open_lo = L.zero_gradient_tangential(a, 0);
+        const bool open_hi = L.zero_gradient_tangential(a, 1);
         const PoissonAxis kind =
             open_lo ? (open_hi ? PoissonAxis::neumann_neumann : PoissonAxis::neumann_dirichlet)
                     : (open_hi ? PoissonAxis::dirichlet_neumann : PoissonAxis::dirichlet_dirichlet);

@@ -62,7 +62,7 @@ inline PeriodicDrive get_drive(io::BinaryIn& in) {
   }
 }
 
-/// Configuration bytes of the face conditions (an Inflow: its kind only).
+/// Configuration bytes of the face conditions (an Inflow or VelocityOutlet: its kind only).
 inline void put_boundary(io::BinaryOut& out, const BoxBoundary& bc) {
   for (int f = 0; f < 6; ++f) {
     const FaceCondition& c = bc[static_cast<Face>(f)];

@@ -25,9 +25,9 @@
 /// momentum equation through eta_t on the edges that lie on the wall (the wall viscosity
 /// nu_t,w). Elsewhere an edge takes the mean eta_t of its fluid cells.
 ///
-/// Boundaries of k and eps: periodic faces wrap; walls and solids: no flux; Outflow and
-/// ConstantPressure: zero gradient; Inflow faces: a prescribed value, Params::inflow(x) if set,
-/// else from a turbulence intensity I and length scale l on the face:
+/// Boundaries of k and eps: periodic faces wrap; walls and solids: no flux; Outflow,
+/// ConstantPressure and VelocityOutlet: zero gradient; Inflow faces: a prescribed value, Params::inflow(x) if
+/// set, else from a turbulence intensity I and length scale l on the face:
 ///     k_in = 3/2 (I <|u_n|>)^2,   eps_in = C_mu^(3/4) k_in^(3/2) / l
 /// (<|u_n|> the face-mean inflow speed; l defaults to 0.14 times the face's extent across its
 /// walls, 0.07 hydraulic diameters of a slot; where no wall crosses the face, the smaller extent).

@@ -38,7 +38,7 @@ enum class CellFaceKind : std::uint8_t {
   interior,  ///< a fluid cell (periodic neighbours included)
   wall,      ///< a box wall (no-slip, moving, porous) or a solid cell
   inflow,    ///< a box Inflow face: Dirichlet value in the ghost cell
-  open       ///< an Outflow / ConstantPressure face: zero gradient
+  open       ///< an Outflow / ConstantPressure / VelocityOutlet face: zero gradient
 };
 
 /// The kinds of the six faces of every fluid cell.
@@ -63,7 +63,7 @@ class CellFaces {
             const auto& cond = bc.at(a, s);
             if (std::holds_alternative<Inflow>(cond)) {
               kind = CellFaceKind::inflow;
-            } else if (L.open(a, s)) {
+            } else if (L.zero_gradient_tangential(a, s)) {  // open faces and VelocityOutlet
               kind = CellFaceKind::open;
             } else {
               kind = CellFaceKind::wall;

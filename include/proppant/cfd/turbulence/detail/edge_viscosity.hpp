@@ -3,7 +3,7 @@
 /// Eddy viscosity on the three edge families for the k-epsilon closure (k_epsilon.hpp): the
 /// mean of an edge's fluid cells, the wall viscosity nu_t,w (wall_functions.hpp) on edges lying
 /// on a wall (a box wall face or the face of a solid cell), the mean of the fluid cells on
-/// edges lying on an open box face (Inflow, Outflow, ConstantPressure), across which the flow
+/// edges lying on an open box face (Inflow, Outflow, ConstantPressure, VelocityOutlet), across which the flow
 /// continues. Edge family p holds the edges parallel to axis p (the engine's layout,
 /// viscosity_field.hpp). Units: eta [Pa s].
 
@@ -17,13 +17,13 @@
 namespace proppant::cfd::detail {
 
 // Edge values: mean of the fluid cells, the wall viscosity on edges lying on a wall. An edge
-// on an open box face (Inflow, Outflow, ConstantPressure) takes the mean of its fluid cells:
+// on an open box face (Inflow, Outflow, ConstantPressure, VelocityOutlet) takes the mean of its fluid cells:
 // the flow continues across it.
 inline void edge_eddy_viscosity(const FaceLayout& L, const BoxBoundary& bc, const Field3<double>& cell,
                                 const std::array<Field3<double>, 3>& wall,
                                 std::array<Field3<double>, 3>& edge) {
   auto open_face = [&](int axis, int side) {
-    return std::holds_alternative<Inflow>(bc.at(axis, side)) || L.open(axis, side);
+    return std::holds_alternative<Inflow>(bc.at(axis, side)) || L.zero_gradient_tangential(axis, side);
   };
   const std::array<Index, 3> n{L.n(0), L.n(1), L.n(2)};
   auto wrap_index = [&](int axis, Index i, bool& inside) {
