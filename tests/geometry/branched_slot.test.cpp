@@ -117,9 +117,10 @@ TEST_CASE("Branched slot grid and solid mask: the main slot and the branch are f
   CHECK_FALSE(solid_at(mid.x(), mid.y()));
   CHECK(solid_at(mid.x() + opening, mid.y()));
   CHECK(solid_at(mid.x() - opening, mid.y()));
-  // Faces: inlet and outlet 1 prescribed, the branch end at p = 0, no slip below, periodic z.
+  // Faces: inlet and outlet 1 prescribed (outlet 1: the normal velocity only, zero-gradient
+  // tangential velocity), the branch end at p = 0, no slip below, periodic z.
   CHECK(std::holds_alternative<cfd::Inflow>(s.boundary()[cfd::Face::x_low]));
-  CHECK(std::holds_alternative<cfd::Inflow>(s.boundary()[cfd::Face::x_high]));
+  CHECK(std::holds_alternative<cfd::VelocityOutlet>(s.boundary()[cfd::Face::x_high]));
   CHECK(std::holds_alternative<cfd::ConstantPressure>(s.boundary()[cfd::Face::y_high]));
   CHECK(std::holds_alternative<cfd::NoSlipWall>(s.boundary()[cfd::Face::y_low]));
   CHECK(s.boundary().periodic(2));

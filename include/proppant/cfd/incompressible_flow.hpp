@@ -50,6 +50,7 @@
 #include "proppant/cfd/detail/boundary_flux_check.hpp"
 #include "proppant/cfd/detail/flow_checkpoint.hpp"
 #include "proppant/cfd/detail/flow_memory.hpp"
+#include "proppant/cfd/detail/predictor.hpp"
 #include "proppant/cfd/drive_control.hpp"
 #include "proppant/cfd/face_layout.hpp"
 #include "proppant/cfd/fft_poisson.hpp"
@@ -225,90 +226,7 @@ class IncompressibleFlow {
   /// Stage 1 of a step: the tentative velocity u* from u^n (advection by AB2, Crank-Nicolson
   /// diffusion with boundary values at t + dt, body force, drive, the pressure gradient of
   /// p^{n-1/2}, open faces). time() stays t^n until complete_step(dt).
-  void predict(double dt) {
-    require_positive("IncompressibleFlow::step", "dt", dt);
-    const double rho = params_.density;
-    const double t_new = time_ + dt;
-    const double theta = 0.5;
-    report_ = StepReport{};
-    report_.time_step = dt;
-    const GhostFiller gh = ghosts();
-
-    if (immersed()) solid_.restore(u_);  // the box projection left a slip on the solid faces
-    gh.velocity_all(u_, time_, false);   // keep the projected outlet velocities
-    update_dormant();
-    // eta^{n+1/2} and the explicit viscous remainder at t^{n+1/2} (shear-dependent viscosity only).
-    if constexpr (!constant_viscosity_)
-      viscosity_.midstep(layout_, gh, u_, dt, dt_old_, has_old_, rho, dormant_);
-
-    // Advection E^n = -div(u u), combined by AB2.
-    const double r = has_old_ ? dt / dt_old_ : 0.0;
-    const double w_new = has_old_ ? 1.0 + 0.5 * r : 1.0;
-    const double w_old = has_old_ ? -0.5 * r : 0.0;
-    // All explicit terms from u^n before any component is overwritten by its predictor.
-    for (int c = 0; c < 3; ++c)
-      if (!dormant_[c]) Advection{}.rate(layout_, u_, c, expl_new_[c], params_.threads);
-    Field3<double>& rhs = rhs_;
-    for (int c = 0; c < 3; ++c) {
-      if (dormant_[c]) continue;  // stays exactly at rest (w of a 2D run)
-      // The explicit half of Crank-Nicolson with the implicit half's du/dn = 0 on open faces.
-      gh.extrapolate_open_faces(c, u_[c]);
-      const Field3<double>& e = expl_new_[c];
-      const double hc = layout_.h(c);
-      const double fdrive = drive_.force(c);
-      const Field3<double>& eold = expl_old_[c];
-      const Field3<double>& uc = u_[c];
-      const Field3<double>& fc = force_[c];
-      const Index sc = layout_.offset(c);
-      // rhs = u^n + dt [AB2(E) + (V - R)^{n+1/2} / rho - grad p / rho + f / rho] + (1 - theta) dt / rho
-      // R(u^n)
-      const Field3<double>* ts = constant_viscosity_ ? nullptr : &viscosity_.explicit_part(c);
-      // The immersed solid treatment reuses R(u^n) for its residual (immersed_momentum.hpp).
-      const bool prescribed = prescribed_.any(c);
-      FftPoissonSolver* box = prescribed ? nullptr : immersed_box_solver(c);
-      Field3<double>* dn_keep = box ? &immersed_work_ : nullptr;
-      auto combine = [&](Index q, double dn) {
-        const double gp = (p_[q] - p_[q - sc]) / hc;
-        const double t = ts ? (*ts)[q] : 0.0;
-        rhs[q] = uc[q] + dt * (w_new * e[q] + w_old * eold[q] + t + (fc[q] + fdrive - gp) / rho) +
-                 (1.0 - theta) * dt / rho * dn;
-        if (dn_keep) (*dn_keep)[q] = dn;
-      };
-      if (constant_viscosity_ && !layout_.masked()) {  // row kernels, same bits
-        parallel_rows(layout_, c, params_.threads, [&](Index q0, Index n) {
-          stencil::laplacian_row(layout_, uc, q0, n, rhs.data() + q0);
-          for (Index q = q0; q < q0 + n; ++q) combine(q, viscosity_.eta_const() * rhs[q]);
-        });
-      } else {
-        parallel_active(layout_, c, params_.threads,
-                        [&](Index q) { combine(q, viscosity_.diffusion(layout_, c, uc, q)); });
-      }
-      // Crank-Nicolson: (I - theta dt / rho D) u* = rhs, boundary values at t^{n+1}.
-      if (prescribed) {
-        const double rho_v = rho * layout_.h(0) * layout_.h(1) * layout_.h(2);
-        report_.momentum_iterations +=
-            prescribed_.solve(layout_, gh, viscosity_, c, rhs, theta * dt / rho, t_new, momentum_.cg_params(),
-                              rho_v, momentum_.cg_work(), u_[c]);
-      } else if (box) {
-        const double eta = viscosity_.implicit_eta();
-        const double nu_dt = eta * dt / (rho * layout_.h_min() * layout_.h_min());
-        report_.momentum_iterations += solve_immersed_momentum(
-            momentum_, *box, layout_, gh, viscosity_, c, rhs, immersed_work_, theta * dt / rho, eta, t_new,
-            nu_dt, params_.immersed_viscous_limit, u_[c]);
-      } else if (momentum_.direct(c)) {
-        momentum_.solve_direct(layout_, gh, viscosity_, c, rhs, theta * dt / rho, viscosity_.implicit_eta(),
-                               t_new, u_[c], params_.verify_direct_solves);
-      } else {
-        report_.momentum_iterations +=
-            momentum_.solve_iterative(layout_, gh, viscosity_, c, rhs, theta * dt / rho, t_new, u_[c]);
-      }
-      gh.predict_open_faces(c, u_[c], p_, dt / params_.density / layout_.h(c));
-    }
-    std::swap(expl_old_, expl_new_);
-    dt_before_ = has_old_ ? dt_old_ : 0.0;
-    dt_old_ = dt;
-    has_old_ = true;
-  }
+  void predict(double dt) { detail::Predictor::predict(*this, dt); }
 
   /// Stage 2 of a step: flow-rate control, projection (with the pressure update), time advance
   /// to t + dt and the stability check.
@@ -431,6 +349,8 @@ class IncompressibleFlow {
   }
 
   friend struct detail::FlowCheckpoint;
+  friend struct detail::Predictor;
+  using advection_type = Advection;
 
   GhostFiller ghosts() const { return GhostFiller(grid_, bc_, layout_); }
 

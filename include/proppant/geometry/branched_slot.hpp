@@ -18,7 +18,9 @@
 ///     for Newtonian and power-law fluids, or turbulent (6.2)/(6.3) (Newtonian only);
 ///   - x_high (outlet 1): the same profile for (1 - beta) <u_f,x> (laminar: (6.1); turbulent:
 ///     recomputed at the lower flow rate, 6.2.1), scaled so that its discrete face flux is
-///     exactly (1 - beta) times the inlet's (midpoint sums over the same cells);
+///     exactly (1 - beta) times the inlet's (midpoint sums over the same cells); a
+///     cfd::VelocityOutlet: u_x prescribed, u_y and u_z of zero gradient, so that particle wakes
+///     leave instead of being reflected;
 ///   - y_high (outlet 2, the branch end): constant pressure p = 0 (6.4), so that by continuity
 ///     exactly beta of the inflow leaves through the branch;
 ///   - y_low: no slip (6.5); z: periodic (6.6).
@@ -190,7 +192,8 @@ class BranchedSlot {
     return std::max(0.0, width2() / std::tan(theta())) + 2.0 * diameter();
   }
 
-  /// The inlet and outlet-1 velocities at a face point x [m] (zero outside the main slot).
+  /// The inlet and outlet-1 velocities at a face point x [m] (zero outside the main slot); outlet
+  /// 1 is a cfd::VelocityOutlet with this velocity (its tangential velocity has zero gradient).
   const cfd::Inflow& inlet() const { return inlet_; }
   const cfd::Inflow& outlet() const { return outlet_; }
 
@@ -284,7 +287,10 @@ class BranchedSlot {
     inlet_ = in;
     outlet_ = cfd::Inflow{[out, scale](const Vec3& x, double t) { return Vec3(scale * out.velocity(x, t)); }};
     boundary_.set(cfd::Face::x_low, inlet_);
-    boundary_.set(cfd::Face::x_high, outlet_);
+    // Outlet 1 keeps its flux (the split is exact) and lets the tangential velocity leave: an
+    // Inflow face there reflected the particle wakes (u_y = u_z = 0 on the face), whose
+    // velocities in the last cell column then set the step (docs/performance.md).
+    boundary_.set(cfd::Face::x_high, cfd::VelocityOutlet{outlet_.velocity});
     boundary_.set(cfd::Face::y_low, cfd::NoSlipWall{});
     boundary_.set(cfd::Face::y_high, cfd::ConstantPressure{0.0});
   }
