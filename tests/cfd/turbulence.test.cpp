@@ -320,14 +320,19 @@ TEST_CASE("k-epsilon: uniform inflow (3.11) decays downstream as homogeneous tur
   CHECK_THAT(order, WithinAbs(1.0, 0.15));
 }
 
-TEST_CASE("k-epsilon slot with Inflow and Outflow faces keeps the fully developed channel solution",
-          "[cfd][turbulence][channel]") {
+TEST_CASE(
+    "k-epsilon slot with an Inflow face and an Outflow or VelocityOutlet face keeps the fully developed "
+    "channel solution",
+    "[cfd][turbulence][channel][outlet]") {
   // The branched slot's set-up (walls in y, Inflow x_low, Outflow x_high, one periodic cell in z)
   // fed with the periodic channel's steady u, k and eps (Re_tau 395, 12 cells across, y1+ 32):
   // an x-invariant state is a steady solution of the open problem too, so after two
   // flow-throughs the outlet column must carry the inflow profile and the pressure must fall
   // at the periodic run's driving gradient. Tolerances: the reference's own steadiness (u_tau
-  // changes by < 1e-6 per h/u_tau) and the momentum solver's 1e-10.
+  // changes by < 1e-6 per h/u_tau) and the momentum solver's 1e-10. The same with the branched
+  // slot's outlet 1, a VelocityOutlet carrying the inflow profile (k and eps of zero gradient
+  // there, the edges on it at the mean eddy viscosity of their cells).
+  const bool velocity_outlet = GENERATE(false, true);
   TurbulentChannelCase c;
   c.friction_reynolds = 392.24;
   c.bulk_velocity = read_dns("chan395_means.csv").bulk(392.24);
@@ -351,8 +356,12 @@ TEST_CASE("k-epsilon slot with Inflow and Outflow faces keeps the fully develope
   const MacGrid grid({nx, 12, 1}, Vec3(length, 2.0, 0.5));
   BoxBoundary bc;
   bc.set_axis(1, NoSlipWall{});
-  bc.set(Face::x_low, Inflow{[&](const Vec3& x, double) { return Vec3(u_at(x[1]), 0.0, 0.0); }})
-      .set(Face::x_high, Outflow{});
+  const auto profile = [&](const Vec3& x, double) { return Vec3(u_at(x[1]), 0.0, 0.0); };
+  bc.set(Face::x_low, Inflow{profile});
+  if (velocity_outlet)
+    bc.set(Face::x_high, VelocityOutlet{profile});
+  else
+    bc.set(Face::x_high, Outflow{});
   KEpsilon::Params kp;
   kp.inflow = [&](const Vec3& x) { return ke_at(x[1]); };
   FlowParams fp;
@@ -375,8 +384,9 @@ TEST_CASE("k-epsilon slot with Inflow and Outflow faces keeps the fully develope
   const Index i0 = 4, i1 = nx - 5;
   for (Index j = 0; j < 12; ++j) dp += (flow.pressure()(i0, j, 0) - flow.pressure()(i1, j, 0)) / 12.0;
   const double g = dp / (grid.cell_centre(i1, 0, 0)[0] - grid.cell_centre(i0, 0, 0)[0]);
-  std::printf("open slot, Re_tau 395: outlet u max rel. change %.2e, k %.2e; -dp/dx %.6f vs periodic %.6f\n",
-              du, dk, g, ut * ut);
+  std::printf(
+      "open slot (%s), Re_tau 395: outlet u max rel. change %.2e, k %.2e; -dp/dx %.6f vs periodic %.6f\n",
+      velocity_outlet ? "VelocityOutlet" : "Outflow", du, dk, g, ut * ut);
   CHECK(du < 1e-4);
   CHECK(dk < 1e-4);
   CHECK_THAT(g, WithinRel(ut * ut, 1e-4));
