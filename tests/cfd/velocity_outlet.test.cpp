@@ -152,7 +152,7 @@ OutletRun disturbance_left(Variant v, bool velocity_outlet, const Fluid& fluid) 
 
 TEST_CASE(
     "A vortex convected out of a 3D box leaves through a VelocityOutlet face and is reflected "
-    "by an Inflow face; the outlet flux is the prescribed one to round-off",
+    "by an Inflow face, and the outlet flux is the prescribed one to round-off",
     "[cfd][outlet][3d]") {
   // What is measured: the disturbance energy left in the box at t_end = 1.4 s (the vortex's
   // 3 sigma edge passed the outlet at 1.25 s) with each outlet kind, and their ratio. Inflow as
