@@ -22,6 +22,7 @@
 
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/launder_sharma.hpp"
+#include "proppant/cfd/validation/channel_dns.hpp"
 #include "proppant/io/csv.hpp"
 
 using namespace proppant;
@@ -29,24 +30,7 @@ using namespace proppant::cfd;
 
 namespace {
 
-// u+(y+) of the DNS, linear between its points; U_b+ by the trapezoid rule over y/h.
-struct Dns {
-  std::vector<double> y_over_h, y_plus, u_plus;
-  double at(double yp) const {
-    yp = std::clamp(yp, y_plus.front(), y_plus.back());
-    const auto it = std::upper_bound(y_plus.begin(), y_plus.end(), yp);
-    const std::size_t i =
-        std::clamp<std::size_t>(static_cast<std::size_t>(it - y_plus.begin()), 1, y_plus.size() - 1);
-    const double t = (yp - y_plus[i - 1]) / (y_plus[i] - y_plus[i - 1]);
-    return u_plus[i - 1] + t * (u_plus[i] - u_plus[i - 1]);
-  }
-  double bulk() const {
-    double s = 0.0;
-    for (std::size_t i = 1; i < y_plus.size(); ++i)
-      s += 0.5 * (u_plus[i] + u_plus[i - 1]) * (y_over_h[i] - y_over_h[i - 1]);
-    return s;
-  }
-};
+using Dns = validation::ChannelDnsProfile;
 
 // The channel at the slot's Re_s (6.9): Re_b = Re_s / 2, Re_tau from Dean (Cf = 0.073 Re_b^-1/4).
 TurbulentChannelCase slot_case(double re_s, Index cells) {
@@ -69,9 +53,7 @@ double centre_over_bulk(const TurbulentChannelResult& r, double bulk) {
 
 int main() {
   try {
-    const auto t =
-        io::read_csv(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/chan180_means.csv");
-    const Dns dns{t.column("y_over_h"), t.column("y_plus"), t.column("u_plus")};
+    const Dns dns = Dns::read(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/chan180_means.csv");
     const double ub = dns.bulk();
     std::printf("# 1. Re_tau 178.12 vs MKM 1999 chan180 (U_b+ %.4f, U_c / U_b %.4f)\n", ub,
                 dns.u_plus.back() / ub);
@@ -90,7 +72,7 @@ int main() {
         const auto r = run_turbulent_channel(c);
         double e30 = 0.0, e5 = 0.0;
         for (std::size_t i = 0; i < r.y_plus.size(); ++i) {
-          const double ref = dns.at(r.y_plus[i]);
+          const double ref = dns.at(std::clamp(r.y_plus[i], dns.y_plus.front(), dns.y_plus.back()));
           const double e = std::abs(r.u_plus[i] - ref) / ref;
           if (r.y_plus[i] >= 30.0) e30 = std::max(e30, e);
           if (r.y_plus[i] >= 5.0) e5 = std::max(e5, e);

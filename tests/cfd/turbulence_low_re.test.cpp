@@ -14,6 +14,7 @@
 #include "proppant/cfd.hpp"
 #include "proppant/cfd/turbulence/channel.hpp"
 #include "proppant/cfd/turbulence/launder_sharma.hpp"
+#include "proppant/cfd/validation/channel_dns.hpp"
 #include "proppant/io/csv.hpp"
 #include "proppant/rheology.hpp"
 
@@ -29,33 +30,11 @@ static_assert(!LocalTurbulence<LaunderSharmaKEpsilon>);
 namespace {
 
 // u+(y+) of MKM (1999), tests/cfd/data/mkm1999/ (README there), linear between the points.
-struct Dns {
-  std::vector<double> y_over_h, y_plus, u_plus;
-  double at(double yp) const {
-    REQUIRE(yp >= y_plus.front());
-    REQUIRE(yp <= y_plus.back());
-    const auto it = std::upper_bound(y_plus.begin(), y_plus.end(), yp);
-    const std::size_t i =
-        static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - y_plus.begin(), y_plus.size() - 1));
-    const double t = (yp - y_plus[i - 1]) / (y_plus[i] - y_plus[i - 1]);
-    return u_plus[i - 1] + t * (u_plus[i] - u_plus[i - 1]);
-  }
-  // U_b+ = int_0^1 U+ d(y/h), trapezoid over the points.
-  double bulk() const {
-    double s = 0.0;
-    for (std::size_t i = 1; i < y_plus.size(); ++i)
-      s += 0.5 * (u_plus[i] + u_plus[i - 1]) * (y_over_h[i] - y_over_h[i - 1]);
-    return s;
-  }
-};
+using Dns = validation::ChannelDnsProfile;
 
 // chan180.means holds 65 points from the wall to the centre, chan395.means 129.
 Dns read_dns(const std::string& file, std::size_t rows) {
-  const auto t = io::read_csv(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/" + file);
-  Dns d;
-  d.y_over_h = t.column("y_over_h");
-  d.y_plus = t.column("y_plus");
-  d.u_plus = t.column("u_plus");
+  const Dns d = Dns::read(std::string(PROPPANT_SOURCE_DIR) + "/tests/cfd/data/mkm1999/" + file);
   REQUIRE(d.y_plus.size() == rows);
   return d;
 }
