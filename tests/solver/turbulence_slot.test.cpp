@@ -12,6 +12,7 @@
 #include <iterator>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "proppant/cfd/turbulence/k_epsilon.hpp"
@@ -67,7 +68,7 @@ using ChannelSolver =
 
 // One neutrally buoyant sphere of 4 cells per diameter on the centre plane, moving with the flow.
 template <class T>
-ChannelSolver<T> make_coupled() {
+ChannelSolver<T> make_coupled(T closure = T{}) {
   typename ChannelSolver<T>::Params p;
   p.flow = flow_params();
   p.dem.time_step = 2e-3;
@@ -76,7 +77,8 @@ ChannelSolver<T> make_coupled() {
   p.lubrication.enabled = false;
   dem::Material m;
   m.density = 1.0;
-  ChannelSolver<T> s(channel_box(), rheology::Newtonian({1.0 / re_tau}), {m}, p);
+  ChannelSolver<T> s(channel_box(), rheology::Newtonian({1.0 / re_tau}), {m}, p, dem::HertzMindlin{},
+                     std::move(closure));
   initialise(s.flow());
   dem::ParticleSpec sp;
   sp.position = Vec3(0.4, 1.0, 0.4);
@@ -279,16 +281,7 @@ TEST_CASE("A refused turbulent checkpoint names the mismatch and leaves the solv
     // Written by a solver of C_mu 0.1 (else identical) after 7 steps: another clock, other fields.
     cfd::KEpsilon::Params other;
     other.c_mu = 0.1;
-    dem::Material m;
-    m.density = 1.0;
-    ChannelSolver<cfd::KEpsilon> d(channel_box(), rheology::Newtonian({1.0 / re_tau}), {m}, a.params(),
-                                   dem::HertzMindlin{}, cfd::KEpsilon(other));
-    initialise(d.flow());
-    dem::ParticleSpec sp;
-    sp.position = Vec3(0.4, 1.0, 0.4);
-    sp.velocity = Vec3(1.1 * ub, 0.0, 0.0);
-    sp.radius = 2.0 * cell;
-    d.add_particle(sp);
+    auto d = make_coupled<cfd::KEpsilon>(cfd::KEpsilon(other));
     for (int n = 0; n < 7; ++n) d.step();
     d.save(dir / "other_c_mu.bin");
     CHECK(d.configuration_digest() != a.configuration_digest());  // the closure's constants are in it
