@@ -1,7 +1,9 @@
 // Fuzz: invalid coupling-layer parameter sets are rejected with a proppant::Error naming the
 // parameter (the schemes, the solid fraction, lubrication, the coupling interval, the box).
-#include "proppant/coupling.hpp"
+#include <limits>
+
 #include "param_fuzz.hpp"
+#include "proppant/coupling.hpp"
 #include "proppant/geometry.hpp"
 
 using proppant::testing::ParamFuzz;
@@ -47,5 +49,9 @@ TEST_CASE("Fuzz: invalid FictitiousDomain parameters are rejected, naming the pa
           "[fuzz][coupling]") {
   ParamFuzz<FictitiousDomainParams> fuzz("FictitiousDomain", {});
   fuzz.in_range("constraint_iterations", &FictitiousDomainParams::constraint_iterations, 1, 1000);
+  // >= 0, +inf (the default: never) allowed.
+  fuzz.invalid_values(
+      "fft_preconditioner_above", &FictitiousDomainParams::fft_preconditioner_above,
+      {-1.0, -1e-300, std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()});
   fuzz.run([](const FictitiousDomainParams& p) { (void)FictitiousDomain<WithRotation>(p); });
 }
